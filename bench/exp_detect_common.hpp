@@ -67,7 +67,7 @@ class TruthIndex {
 struct Evaluation {
     double rvlRelativeError = 0;  //!< r_vl / true - 1 (NaN if nothing was found)
     int detected = 0;             //!< line-images returned
-    int correct = 0;              //!< of them, lying on one truth line (>= 70 % of inliers)
+    int correct = 0;              //!< of them, lying on one truth plane (>= 70 % of inliers)
     std::vector<double> angles;   //!< normal error of each correct one, degrees
     int longCurved = 0;           //!< truth lines long and curved inside the field of view
     int found = 0;                //!< of them, with a correct detection on them
@@ -120,39 +120,75 @@ inline std::vector<int> longCurvedInside(const SyntheticImage& truth, int margin
     return out;
 }
 
+/** Truth lines on one plane through the viewpoint are one line-image (collinear segments of a
+    band cut by a door, or lines whose planes differ by less than @p degrees): a group index per
+    truth line. */
+inline std::vector<int> planeGroups(const SyntheticImage& truth, double degrees) {
+    const double c = std::cos(degrees * CV_PI / 180);
+    std::vector<int> group(truth.lines.size(), -1);
+    int groups = 0;
+    for (size_t i = 0; i < truth.lines.size(); ++i) {
+        if (group[i] >= 0) continue;
+        group[i] = groups;
+        for (size_t j = i + 1; j < truth.lines.size(); ++j)
+            if (group[j] < 0 && std::abs(truth.lines[i].normal.dot(truth.lines[j].normal)) > c)
+                group[j] = groups;
+        ++groups;
+    }
+    return group;
+}
+
 /** A detected line-image is correct when at least 70 % of (up to 100 of) its inliers are within
-    1.5 px of one truth line's image; its normal error is the angle to that line's normal. A
+    1.5 px of the image of one truth plane (its truth lines, grouped by planeGroups() with
+    0.25 deg); its normal error is the angle to the normal of the truth line it covers most. A
     long, curved truth line (longCurvedInside() with an 8 px margin) is found when a correct
-    detection lies on it. */
+    detection of its plane has at least 10 of those inliers on it. */
 inline Evaluation evaluate(const SyntheticImage& truth, const DetectionResult& res) {
     Evaluation e;
     e.rvlRelativeError = res.found() ? res.rvl / truth.rvl() - 1 : std::nan("");
     e.detected = static_cast<int>(res.lines.size());
     const TruthIndex index(truth);
+    const std::vector<int> group = planeGroups(truth, 0.25);
     std::map<int, double> bestAngle;  // truth line -> smallest angle of a detection on it
-    std::set<int> near;
+    std::set<int> near, nearGroups;
     for (const DetectedLineImage& d : res.lines) {
-        std::map<int, int> votes;
+        std::map<int, int> lineVotes, groupVotes;
         const size_t stride = std::max<size_t>(1, d.inliers.size() / 100);
         int samples = 0;
         for (size_t i = 0; i < d.inliers.size(); i += stride) {
             ++samples;
             index.near(cv::Point2d(d.inliers[i]), 1.5, near);
-            for (int l : near) ++votes[l];
+            nearGroups.clear();
+            for (int l : near) {
+                ++lineVotes[l];
+                nearGroups.insert(group[l]);
+            }
+            for (int g : nearGroups) ++groupVotes[g];
         }
         int best = -1, bestVotes = 0;
-        for (const auto& kv : votes)
+        for (const auto& kv : groupVotes)
             if (kv.second > bestVotes) {
                 best = kv.first;
                 bestVotes = kv.second;
             }
         if (best < 0 || bestVotes < 0.7 * samples) continue;
         ++e.correct;
-        const double c = std::min(1.0, std::abs(d.normal.dot(truth.lines[best].normal)));
+        int main = -1, mainVotes = 0;
+        for (const auto& kv : lineVotes)
+            if (group[kv.first] == best && kv.second > mainVotes) {
+                main = kv.first;
+                mainVotes = kv.second;
+            }
+        const double c = std::min(1.0, std::abs(d.normal.dot(truth.lines[main].normal)));
         const double angle = std::acos(c) * 180 / CV_PI;
         e.angles.push_back(angle);
-        auto it = bestAngle.find(best);
-        if (it == bestAngle.end() || angle < it->second) bestAngle[best] = angle;
+        for (const auto& kv : lineVotes) {
+            if (group[kv.first] != best || kv.second < std::min(10, samples / 2)) continue;
+            const double cl = std::min(1.0, std::abs(d.normal.dot(truth.lines[kv.first].normal)));
+            const double al = std::acos(cl) * 180 / CV_PI;
+            auto it = bestAngle.find(kv.first);
+            if (it == bestAngle.end() || al < it->second) bestAngle[kv.first] = al;
+        }
     }
     for (int l : longCurvedInside(truth, 8)) {
         ++e.longCurved;

@@ -134,6 +134,25 @@ TEST_CASE("detector: same seed, same result with one and two threads", "[detecto
     CHECK(std::abs(c.rvl / a.rvl - 1) < 0.003);
 }
 
+TEST_CASE("detector: a prior r_vl range is honoured", "[detector]") {
+    const Render& r = render(MODEL_EQUIANGULAR, 0.7, VIEW_VERTICAL);
+    const double truth = r.truth.rvl();
+    LineImageDetector::Params p;
+    p.rvlMin = 0.9 * truth;
+    p.rvlMax = 1.1 * truth;
+    const DetectionResult inside = detectOn(r, p);
+    REQUIRE(inside.found());
+    CHECK(std::abs(inside.rvl / truth - 1) < 0.003);
+    // A prior that excludes the truth: whatever is found stays inside it.
+    p.rvlMin = 1.3 * truth;
+    p.rvlMax = 1.6 * truth;
+    const DetectionResult outside = detectOn(r, p);
+    if (outside.found()) {
+        CHECK(outside.rvl >= p.rvlMin);
+        CHECK(outside.rvl <= p.rvlMax);
+    }
+}
+
 TEST_CASE("detector: the image circle never becomes a line-image", "[detector]") {
     // Black surround beyond radius 170 about the principal point; with and without the
     // concentric-chain rejection (the valid area alone must remove the rim).

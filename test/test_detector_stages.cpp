@@ -267,6 +267,80 @@ TEST_CASE("refinement residual: analytic derivatives match central differences",
     }
 }
 
+TEST_CASE("alphaSlope equals the model functions of camera_models.hpp", "[detector]") {
+    for (int type = 1; type < CAMERA_MODEL_COUNT; ++type) {
+        const double R = 420;
+        const CameraModel cam(type, R, cv::Point2d(0, 0), type == MODEL_HYPER ? 250 : 0);
+        const ModelEval m(type, cam.hyperFocal());
+        const double rMax = std::min(0.99 * cam.maxRadius(), 3 * R);
+        for (double r : {0.0, 1e-6, 0.5, 37.0, 200.0, 0.7 * rMax, rMax}) {
+            INFO(omnilines_test::describe(cam) << " r " << r);
+            double alpha, k;
+            m.alphaSlope(r, R, alpha, k);
+            CHECK(alpha == Approx(cam.alpha(r)).epsilon(1e-12).margin(1e-9));
+            const double kRef = r > 1e-9 ? cam.dAlpha(r) / r : cam.d2Alpha(0);
+            CHECK(k == Approx(kRef).epsilon(1e-9).margin(1e-12));
+        }
+    }
+}
+
+TEST_CASE("extent on the great circle, in any order", "[detector]") {
+    // Rays of a plane at angles 10..130 deg (120 deg), shuffled; and a full circle.
+    const cv::Vec3d n = cv::normalize(cv::Vec3d(0.2, -0.4, 0.9));
+    cv::Vec3d e1 = cv::normalize(cv::Vec3d(0, 0, 1).cross(n)), e2 = n.cross(e1);
+    PointRays rays;
+    cv::RNG rng(5);
+    std::vector<double> angles;
+    for (int i = 0; i <= 120; ++i) angles.push_back((10 + i) * kPi / 180);
+    for (size_t i = angles.size() - 1; i > 0; --i)
+        std::swap(angles[i], angles[static_cast<size_t>(rng.uniform(0, static_cast<int>(i) + 1))]);
+    for (double a : angles) {
+        const cv::Vec3d r = 300 * (std::cos(a) * e1 + std::sin(a) * e2);
+        rays.ax.push_back(r[0]);
+        rays.ay.push_back(r[1]);
+        rays.az.push_back(r[2]);
+        rays.k.push_back(0);
+        rays.valid.push_back(1);
+    }
+    CHECK(extentDegrees(rays, n) == Approx(120).epsilon(1e-9));
+    rays.valid[0] = 0;  // invalid rays do not count
+    CHECK(extentDegrees(rays, n) <= 120 + 1e-9);
+    CHECK(extentDegrees(PointRays(), n) == 0);
+}
+
+TEST_CASE("pieces of one line-image in several chains are joined, a piece beside them is not",
+          "[detector]") {
+    const cv::Point2d pp(400, 300);
+    const double R = 400;
+    const CameraModel cam(MODEL_EQUIANGULAR, R, pp);
+    const cv::Vec3d n = cv::normalize(cv::Vec3d(0.3, -0.2, 0.8));
+    // A plane 0.1 deg away: its curve is within 1.5 px of the first one here.
+    const cv::Vec3d e = cv::normalize(n.cross(cv::Vec3d(1, 0, 0)));
+    const cv::Vec3d nBeside = cv::normalize(n + std::tan(0.1 * kPi / 180) * e);
+    auto piece = [&](const cv::Vec3d& normal, double t0, double t1) {
+        std::vector<cv::Point2d> pts;
+        const LineImage li(cam, normal);
+        for (int i = 0; i < 15; ++i) {
+            cv::Point2d p;
+            REQUIRE(li.pointAt(t0 + (t1 - t0) * i / 14, p));
+            pts.push_back(p);
+        }
+        return pts;
+    };
+    // Three short pieces of one curve (15 points each, too few for a line-image alone) and a
+    // piece of the neighbouring plane beside the first one.
+    const EdgeChains chains = chainsOf({piece(n, 0.20, 0.30), piece(n, 0.45, 0.55),
+                                        piece(n, 0.70, 0.80), piece(nBeside, 0.20, 0.30)});
+    LineImageDetector::Params params;  // minInliers 30, minExtentDegrees 8
+    std::vector<ChainLine> lines;
+    mergePieces(chains, ModelEval(MODEL_EQUIANGULAR, 0), R, pp, params, lines);
+    REQUIRE(lines.size() == 1u);
+    CHECK(lines[0].inliers.size() == 45u);
+    for (int g : lines[0].inliers) CHECK(g < 45);  // the fourth chain is not part of it
+    // Float storage of the points: the joint normal within 1e-4 rad.
+    CHECK(std::abs(lines[0].normal.dot(n)) > std::cos(1e-4));
+}
+
 TEST_CASE("chain seeds are deterministic and distinct", "[detector]") {
     CHECK(chainSeed(1, 0) == chainSeed(1, 0));
     CHECK(chainSeed(1, 0) != chainSeed(1, 1));

@@ -63,14 +63,19 @@ void drawDetection(InputOutputArray image, const DetectionResult& result, int th
             }
             drawPolyline(img, arc, Scalar(255, 255, 255), thin, 1e9);
         }
+        // The whole curves on a layer blended at one half, so that the inlier arcs, drawn
+        // opaque on top, stand out.
+        Mat layer = img.clone();
+        for (size_t i = 0; i < result.lines.size(); ++i) {
+            const LineImage curve(camera, result.lines[i].normal);
+            for (const std::vector<Point2d>& piece : curve.samplePolylines(3.0, maxRadius))
+                drawPolyline(layer, piece, lineColour(static_cast<int>(i)), thin, 50);
+        }
+        addWeighted(img, 0.5, layer, 0.5, 0, img);
         for (size_t i = 0; i < result.lines.size(); ++i) {
             const DetectedLineImage& l = result.lines[i];
-            const Scalar colour = lineColour(static_cast<int>(i));
-            const LineImage curve(camera, l.normal);
-            for (const std::vector<Point2d>& piece : curve.samplePolylines(3.0, maxRadius))
-                drawPolyline(img, piece, colour, thin, 50);
             std::vector<Point2d> arc(l.inliers.begin(), l.inliers.end());
-            drawPolyline(img, arc, colour, thickness + 1, 6);
+            drawPolyline(img, arc, lineColour(static_cast<int>(i)), thickness + 1, 6);
         }
     }
     drawMarker(img, Point(cvRound(pp.x), cvRound(pp.y)), Scalar(0, 0, 255), MARKER_CROSS, 15,

@@ -144,11 +144,7 @@ void extractEdgeChains(const Mat& gray, const Mat& valid, const LineImageDetecto
     buf.work.col(W - 1).setTo(0);
     std::vector<Point>& pixels = buf.pixels;
     pixels.clear();
-    for (int r = 1; r < H - 1; ++r) {
-        const uchar* w = buf.work.ptr<uchar>(r);
-        for (int c = 1; c < W - 1; ++c)
-            if (w[c]) pixels.emplace_back(c, r);
-    }
+    findNonZero(buf.work, pixels);  // raster order
 
     // Link: first from end points (one neighbour), then whatever is left (closed loops),
     // following both ways from the start.

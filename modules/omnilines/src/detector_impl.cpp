@@ -145,33 +145,25 @@ void LineImageDetectorImpl::finishLines(const ModelEval& m, double R, Point2d pp
         d.chain = l.chain;
         d.usedForCalibration = selectedFlags_[l.chain] != 0;
         Vec3d n = l.normal;
-        computeRays(m, R, chains_.x.data(), chains_.y.data(), l.inliers, pp, rays);
+        // Residual and extent from at most 256 evenly spread inliers.
+        std::vector<int> sub;
+        const size_t step = std::max<size_t>(1, l.inliers.size() / 256);
+        for (size_t i = 0; i < l.inliers.size(); i += step) sub.push_back(l.inliers[i]);
+        if (sub.back() != l.inliers.back()) sub.push_back(l.inliers.back());
+        computeRays(m, R, chains_.x.data(), chains_.y.data(), sub, pp, rays);
         double sq = 0;
         int used = 0;
-        for (size_t i = 0; i < l.inliers.size(); ++i) {
+        for (size_t i = 0; i < sub.size(); ++i) {
             if (!rays.valid[i]) continue;
             const double e = approximateDistance(rays, i, n);
             sq += e * e;
             ++used;
         }
         d.residual = used ? std::sqrt(sq / used) : 0;
-        // Extent: angle between consecutive rays, summed.
-        double ext = 0;
-        Vec3d prev;
-        bool have = false;
-        const size_t stride = std::max<size_t>(1, l.inliers.size() / 64);
-        for (size_t i = 0; i < l.inliers.size(); i += stride) {
-            if (!rays.valid[i]) continue;
-            Vec3d a(rays.ax[i], rays.ay[i], rays.az[i]);
-            a /= norm(a);
-            if (have) ext += std::acos(std::max(-1.0, std::min(1.0, a.dot(prev))));
-            prev = a;
-            have = true;
-        }
-        d.extentDegrees = ext * 180 / models::kPi;
+        d.extentDegrees = extentDegrees(rays, n);
         Vec3d own = n;
         d.rvl = fitLineRvl(m, chains_.x.data(), chains_.y.data(), l.inliers, pp, R / 1.5, R * 1.5,
-                           own, 48);
+                           own, 32);
         d.normal = n[2] < 0 ? -n : n;
         for (int g : l.inliers) d.inliers.emplace_back(chains_.x[g], chains_.y[g]);
         result.lines.push_back(std::move(d));
@@ -253,7 +245,7 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     stage("refinement");
     if (params_.refine) {
         bool ok = false;
-        R = refineJointly(m, Rmed, chains_, calib, pp, params_, ok);
+        R = refineJointly(m, Rmed, lo, hi, chains_, calib, pp, params_, ok);
         result.refined = ok;
     }
 
@@ -263,6 +255,7 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
         std::vector<int> all(chains_.count());
         for (int c = 0; c < chains_.count(); ++c) all[c] = c;
         ransacCalibrated(chains_, all, m, R, pp, params_, final_);
+        if (params_.mergePieces) mergePieces(chains_, m, R, pp, params_, final_);
     } else {
         final_ = calib;
     }

@@ -118,6 +118,10 @@ inline double approximateDistance(const PointRays& rays, size_t i, const Vec3d& 
     return g > 0 ? std::abs(d) / g : std::abs(d) * 1e12;
 }
 
+/** @brief The angle (degrees) covered on the great circle of the plane @p n by the valid rays:
+    360 minus the largest angular gap between them, so the points may come in any order. */
+double extentDegrees(const PointRays& rays, const Vec3d& n);
+
 /** @brief The normal minimising sum (d_i / |grad d_i|)^2 over the valid points of @p rays at a
     fixed r_vl [BC eq 11], solved as a weighted eigenproblem and re-weighted @p iterations times
     starting from @p normal (from unit weights when @p normal is zero). n_z >= 0 on return.
@@ -153,13 +157,22 @@ void ransacCalibrated(const EdgeChains& chains, const std::vector<int>& chainIds
                       const ModelEval& model, double R, Point2d principalPoint,
                       const LineImageDetector::Params& params, std::vector<ChainLine>& out);
 
+/** @brief Groups the pieces of one line-image spread over several chains (detector_merge.cpp):
+    the line-images @p lines and the runs of unused chain points that one plane fits are joined
+    when their normals agree within 2 deg and 90 % of each piece's points lie within
+    params.thresholdPx of the joint curve; new groups need two pieces, minInliers points and
+    minExtentDegrees. @p lines is replaced by the groups. */
+void mergePieces(const EdgeChains& chains, const ModelEval& model, double R, Point2d principalPoint,
+                 const LineImageDetector::Params& params, std::vector<ChainLine>& lines);
+
 /** @brief Joint robust refinement of r_vl and all normals (NLopt, Cauchy loss on the
-    first-order geometric distance). @p normals are updated in place.
+    first-order geometric distance). R stays within [R0 / 1.5, 1.5 R0] and [rvlLo, rvlHi].
+    @p normals are updated in place.
     @return the refined r_vl, or @p R0 (normals untouched) when the optimiser fails or returns
     a non-finite or worse result. @p ok tells which. */
-double refineJointly(const ModelEval& model, double R0, const EdgeChains& chains,
-                     std::vector<ChainLine>& lines, Point2d principalPoint,
-                     const LineImageDetector::Params& params, bool& ok);
+double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvlHi,
+                     const EdgeChains& chains, std::vector<ChainLine>& lines,
+                     Point2d principalPoint, const LineImageDetector::Params& params, bool& ok);
 
 //! Wall time of one stage of the last LineImageDetector::detect() call.
 struct StageTime {

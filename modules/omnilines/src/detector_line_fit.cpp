@@ -158,7 +158,7 @@ static double brentMinimum(F&& f, double a, double b, double tol) {
     double x = a + golden * (b - a), w = x, v = x;
     double fx = f(x), fw = fx, fv = fx;
     double d = 0, e = 0;
-    for (int iter = 0; iter < 100; ++iter) {
+    for (int iter = 0; iter < 40; ++iter) {
         const double xm = 0.5 * (a + b);
         const double tol1 = tol * std::abs(x) + 1e-12, tol2 = 2 * tol1;
         if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
@@ -238,10 +238,28 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
         Vec3d v;
         return smallestEigen(M, v);
     };
-    const double R = std::exp(brentMinimum(cost, std::log(lo), std::log(hi), 1e-7));
+    const double R = std::exp(brentMinimum(cost, std::log(lo), std::log(hi), 1e-6));
     computeRays(model, R, x, y, sub, pp, rays);
     if (fitNormal(rays, 2, n)) normal = n;
     return R;
+}
+
+double extentDegrees(const PointRays& rays, const Vec3d& n) {
+    Vec3d e1 = Vec3d(std::abs(n[2]) < 0.9 ? 0 : 1, 0, std::abs(n[2]) < 0.9 ? 1 : 0).cross(n);
+    e1 /= norm(e1);
+    const Vec3d e2 = n.cross(e1);
+    std::vector<double> angles;
+    const size_t stride = std::max<size_t>(1, rays.ax.size() / 512);
+    for (size_t i = 0; i < rays.ax.size(); i += stride) {
+        if (!rays.valid[i]) continue;
+        const Vec3d a(rays.ax[i], rays.ay[i], rays.az[i]);
+        angles.push_back(std::atan2(a.dot(e2), a.dot(e1)));
+    }
+    if (angles.size() < 2) return 0;
+    std::sort(angles.begin(), angles.end());
+    double gap = angles.front() + 2 * models::kPi - angles.back();
+    for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+    return (2 * models::kPi - gap) * 180 / models::kPi;
 }
 
 uint64_t chainSeed(int seed, int index) {

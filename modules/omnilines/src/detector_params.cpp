@@ -35,6 +35,7 @@ void forEachField(P& p, F&& f) {
     f("robustScalePx", p.robustScalePx);
     f("refineMaxEvaluations", p.refineMaxEvaluations);
     f("reextract", p.reextract);
+    f("mergePieces", p.mergePieces);
     f("seed", p.seed);
 }
 

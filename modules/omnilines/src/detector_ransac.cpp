@@ -41,29 +41,6 @@ void longestRun(const std::vector<int>& remaining, const std::vector<unsigned ch
     if (cur.size() > run.size()) run.swap(cur);
 }
 
-//! Angle in degrees swept along the great circle by the rays, in order (about 64 steps).
-double sweptDegrees(const PointRays& rays) {
-    const size_t n = rays.ax.size();
-    const size_t stride = std::max<size_t>(1, n / 64);
-    double total = 0;
-    Vec3d prev;
-    bool have = false;
-    for (size_t i = 0; i < n; i += stride) {
-        if (!rays.valid[i]) continue;
-        Vec3d a(rays.ax[i], rays.ay[i], rays.az[i]);
-        a /= norm(a);
-        if (have) total += std::acos(std::max(-1.0, std::min(1.0, a.dot(prev))));
-        prev = a;
-        have = true;
-    }
-    if (n > 1 && (n - 1) % stride != 0 && rays.valid[n - 1] && have) {
-        Vec3d a(rays.ax[n - 1], rays.ay[n - 1], rays.az[n - 1]);
-        a /= norm(a);
-        total += std::acos(std::max(-1.0, std::min(1.0, a.dot(prev))));
-    }
-    return total * 180 / models::kPi;
-}
-
 //! A random window [start, start + len) of m samples, at least minLen long (all of it first).
 void randomWindow(RNG& rng, int attempt, int m, int minLen, int& start, int& len) {
     if (attempt == 0 || m <= minLen || rng.uniform(0, 2) == 0) {
@@ -226,7 +203,7 @@ bool acceptRun(int b, const LineImageDetector::Params& params, Scratch& s, Vec3d
     }
     if (static_cast<int>(s.run.size()) < params.minInliers) return false;
     gatherRays(s.chainRays, b, s.run, s.rays);
-    return sweptDegrees(s.rays) >= params.minExtentDegrees;
+    return extentDegrees(s.rays, n) >= params.minExtentDegrees;
 }
 
 class UncalibratedBody : public ParallelLoopBody {

@@ -129,8 +129,8 @@ void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2) {
 
 }  // namespace
 
-double refineJointly(const ModelEval& model, double R0, const EdgeChains& chains,
-                     std::vector<ChainLine>& lines, Point2d pp,
+double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvlHi,
+                     const EdgeChains& chains, std::vector<ChainLine>& lines, Point2d pp,
                      const LineImageDetector::Params& params, bool& ok) {
     ok = false;
     if (lines.empty() || !(R0 > 0)) return R0;
@@ -154,15 +154,16 @@ double refineJointly(const ModelEval& model, double R0, const EdgeChains& chains
     }
     const unsigned n = static_cast<unsigned>(1 + 2 * P.lines.size());
     std::vector<double> x(n, 0.0), lo(n, -0.5), hi(n, 0.5);
-    lo[0] = std::log(1 / 1.5);
-    hi[0] = std::log(1.5);
+    // Within [R0 / 1.5, 1.5 R0] and the r_vl range of the RANSAC (a prior when given).
+    lo[0] = std::max(std::log(1 / 1.5), std::log(rvlLo / R0));
+    hi[0] = std::min(std::log(1.5), std::log(rvlHi / R0));
     // Keep every point well inside the model's domain (orthographic r <= R, equisolid
     // r < sqrt2 R): near its limit the gradient of d diverges, every first-order distance
     // tends to 0 and a smaller R would win for no reason.
     const double perUnit = model.maxRadius(1.0);
     if (std::isfinite(perUnit) && model.type != MODEL_HYPER)
         lo[0] = std::max(lo[0], std::log(maxR / (kDomainShare * perUnit) / R0));
-    if (!(lo[0] < 0)) return R0;
+    if (!(lo[0] < 0) || !(hi[0] > 0)) return R0;
     const double f0 = objective(n, x.data(), nullptr, &P);
     if (!std::isfinite(f0)) return R0;
     double fmin = f0;

@@ -11,14 +11,17 @@ namespace cv {
 namespace omnilines {
 namespace detection {
 
-//! The q-quantile (0..1) of the 8-bit values of @p values.
-static double quantile8u(const Mat& values, double q) {
+//! The q-quantile (0..1) of the 8-bit values of @p values, sampled every @p step rows and
+//! columns.
+static double quantile8u(const Mat& values, double q, int step = 1) {
     int hist[256] = {0};
     int total = 0;
-    for (int r = 0; r < values.rows; ++r) {
+    for (int r = 0; r < values.rows; r += step) {
         const uchar* p = values.ptr<uchar>(r);
-        for (int c = 0; c < values.cols; ++c) ++hist[p[c]];
-        total += values.cols;
+        for (int c = 0; c < values.cols; c += step) {
+            ++hist[p[c]];
+            ++total;
+        }
     }
     const double target = q * total;
     int acc = 0;
@@ -41,7 +44,7 @@ static double surroundThreshold(const Mat& gray, double userThreshold) {
                              Rect(0, gray.rows - s, s, s),
                              Rect(gray.cols - s, gray.rows - s, s, s)};
     for (const Rect& r : corners) corner = std::min(corner, quantile8u(gray(r), 0.75));
-    const double scene = quantile8u(gray, 0.75);
+    const double scene = quantile8u(gray, 0.75, 4);
     // A surround is black up to noise and compression; a dark scene region in a corner (a
     // door, a shadow) is not, and must stay valid.
     if (!(corner < 0.35 * scene && corner <= 40)) return -1;

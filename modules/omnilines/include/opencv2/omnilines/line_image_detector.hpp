@@ -83,7 +83,8 @@ The pipeline:
    (solveLineImageThreePoints() or solveLineImageTwoPointsGradients()), the dynamic threshold
    of @cite BermudezCameo2015 Fig. 15, repeated while the chain still holds a line-image;
 6. r_vl = median over the line-images, then a joint robust refinement of r_vl and all normals
-   (NLopt), then re-extraction of the line-images of every chain with the refined calibration.
+   (NLopt), then re-extraction of the line-images of every chain with the refined calibration,
+   and the pieces of one line-image spread over several chains joined.
 
 Results depend only on the image, the inputs and Params (seed included), not on the number of
 threads. An instance keeps its buffers between calls, so reuse one instance for video.
@@ -126,7 +127,10 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
         CV_PROP_RW double robustScalePx = 1.0;      //!< scale of the Cauchy loss, pixels
         CV_PROP_RW int refineMaxEvaluations = 300;  //!< NLopt evaluation budget
         CV_PROP_RW bool reextract = true;           //!< re-extract every chain with the final r_vl
-        CV_PROP_RW int seed = 1;                    //!< seed of every random generator
+        /** After the re-extraction, join the pieces of one line-image spread over several
+            chains (a line cut by occluders or by the corners of a checkerboard). */
+        CV_PROP_RW bool mergePieces = true;
+        CV_PROP_RW int seed = 1;  //!< seed of every random generator
 
         //! Reads the fields present in @p node (others keep their value); validates them.
         void read(const FileNode& node);
