@@ -9,8 +9,10 @@
 # Slow (about an hour on 2 shared cores): run it in the background. It is not part of .ci/run.
 # The deb-src line lives in a private apt configuration under WORK_DIR (own sources list,
 # package lists and cache), so the machine's apt sources and lists are left as they are.
-# Re-running skips the download when the source is already unpacked. Timings and the result
-# go to WORK_DIR/result.txt; logs to WORK_DIR/logs/.
+# Re-running skips the download when the source is already unpacked; the build itself starts
+# from an empty build folder (OMNILINES_INTREE_KEEP_BUILD=1 builds incrementally instead, for
+# iterating on modules/omnilines). Timings and the result go to WORK_DIR/result.txt; logs to
+# WORK_DIR/logs/.
 set -euo pipefail
 
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -53,6 +55,9 @@ note "source: $src (fetch $(( $(stamp) - t0 )) s)"
 # --- 2. Configure: only the four modules and omnilines, nothing downloaded -------------------
 build="$work/build"
 install="$work/install"
+if [ "${OMNILINES_INTREE_KEEP_BUILD:-0}" != 1 ]; then
+  rm -rf "$build" "$install"
+fi
 t0=$(stamp)
 cmake -S "$src" -B "$build" -G "Unix Makefiles" \
   -DCMAKE_BUILD_TYPE=Release \

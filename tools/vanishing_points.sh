@@ -54,7 +54,7 @@ set style histogram clustered gap 1.5
 set style fill solid 0.85 border -1
 set boxwidth 0.9
 set key top left
-set xtics rotate by -20 offset -1,0
+set xtics rotate by 15 right
 set bmargin 5
 set ylabel "mean |angle - 90 deg|, degrees"
 set title "Angles between corridor directions from pairs of parallel lines ($trials rendered images per bar)"
@@ -68,7 +68,8 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 "$cli" simulate render --model equiangular --size 800x600 --rvl 450 --view corridor \
   --sampling adaptive -o "$tmp/fisheye.png" --truth "$tmp/fisheye.yaml" > /dev/null
-cp "$tmp/fisheye.png" "$fig/rectify_source_fisheye.png"
+"$cli" simulate render --model equiangular --size 800x600 --rvl 450 --view corridor \
+  --sampling adaptive -o "$fig/rectify_source_fisheye.jpg" > /dev/null
 "$cli" rectify "$tmp/fisheye.png" --calibration "$tmp/fisheye.yaml" --view perspective \
   --fov 100 -o "$fig/rectify_perspective.jpg" > /dev/null
 "$cli" rectify "$tmp/fisheye.png" --calibration "$tmp/fisheye.yaml" --view perspective \
@@ -77,7 +78,8 @@ cp "$tmp/fisheye.png" "$fig/rectify_source_fisheye.png"
   --fov 160 --size 1000x400 -o "$fig/rectify_cylindrical.jpg" > /dev/null
 "$cli" simulate render --model para --size 800x600 --rvl 200 --view vertical \
   --sampling adaptive -o "$tmp/para.png" --truth "$tmp/para.yaml" > /dev/null
-cp "$tmp/para.png" "$fig/rectify_source_para.png"
+"$cli" simulate render --model para --size 800x600 --rvl 200 --view vertical \
+  --sampling adaptive -o "$fig/rectify_source_para.jpg" > /dev/null
 "$cli" rectify "$tmp/para.png" --calibration "$tmp/para.yaml" --view equirectangular \
   --frame axis-up --size 1200x600 -o "$fig/rectify_equirectangular.jpg" > /dev/null
 echo "vanishing_points.sh: wrote $data/vp_*, $fig/vp_* and $fig/rectify_*"
