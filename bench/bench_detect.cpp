@@ -99,7 +99,10 @@ int main(int argc, char** argv) {
         if (args.has("principal-point"))
             std::sscanf(args.get("principal-point", "").c_str(), "%lf,%lf", &pp.x, &pp.y);
         const double hf = std::atof(args.get("hyper-focal", "0").c_str());
-        all.emplace_back(args.get("image", ""), measure(img, model, pp, hf, runs));
+        const std::string path = args.get("image", "");
+        const size_t slash = path.find_last_of('/');
+        all.emplace_back(slash == std::string::npos ? path : path.substr(slash + 1),
+                         measure(img, model, pp, hf, runs));
         print(all.back().first, all.back().second);
     } else {
         const cv::Size size(1024, 768);

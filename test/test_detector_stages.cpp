@@ -267,7 +267,7 @@ TEST_CASE("refinement residual: analytic derivatives match central differences",
     }
 }
 
-TEST_CASE("alphaSlope equals the model functions of camera_models.hpp", "[detector]") {
+TEST_CASE("alphaSlope and alphaDerivatives equal the model functions", "[detector]") {
     for (int type = 1; type < CAMERA_MODEL_COUNT; ++type) {
         const double R = 420;
         const CameraModel cam(type, R, cv::Point2d(0, 0), type == MODEL_HYPER ? 250 : 0);
@@ -280,6 +280,11 @@ TEST_CASE("alphaSlope equals the model functions of camera_models.hpp", "[detect
             CHECK(alpha == Approx(cam.alpha(r)).epsilon(1e-12).margin(1e-9));
             const double kRef = r > 1e-9 ? cam.dAlpha(r) / r : cam.d2Alpha(0);
             CHECK(k == Approx(kRef).epsilon(1e-9).margin(1e-12));
+            double a, d1, d2;
+            m.alphaDerivatives(r, R, a, d1, d2);
+            CHECK(a == Approx(cam.alpha(r)).epsilon(1e-12).margin(1e-9));
+            CHECK(d1 == Approx(cam.dAlpha(r)).epsilon(1e-9).margin(1e-12));
+            CHECK(d2 == Approx(cam.d2Alpha(r)).epsilon(1e-9).margin(1e-12));
         }
     }
 }

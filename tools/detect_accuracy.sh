@@ -17,7 +17,7 @@ mkdir -p "$root/doc/data" "$root/doc/figures"
 cd "$root"
 "$build/bench/exp_detect_accuracy" --images "$images" --data doc/data --figures doc/figures \
     > doc/data/detect_accuracy_summary.md
-"$build/bench/exp_detect_pp_error" --images $((2 * images)) --data doc/data \
+"$build/bench/exp_detect_pp_error" --images $((4 * images)) --data doc/data \
     > doc/data/detect_pp_error.md
 
 gnuplot <<'EOF'

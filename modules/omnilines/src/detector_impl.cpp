@@ -42,6 +42,9 @@ void toGray8(const Mat& in, Mat& out) {
     }
 }
 
+//! The refinement uses at most this many line-images.
+const size_t kMaxCalibrationLines = 32;
+
 double median(std::vector<double> v) {
     CV_Assert(!v.empty());
     const size_t h = v.size() / 2;
@@ -238,8 +241,22 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     for (double r : rvls) deviation.push_back(std::abs(r - Rmed));
     const double gate = std::max(3 * 1.4826 * median(deviation), 0.02 * Rmed);
     std::vector<ChainLine> calib;
-    for (const ChainLine& l : stage1_)
-        if (std::abs(l.rvl - Rmed) <= gate) calib.push_back(l);
+    std::vector<double> calibWeight;
+    for (size_t i = 0; i < stage1_.size(); ++i)
+        if (std::abs(stage1_[i].rvl - Rmed) <= gate) {
+            calib.push_back(stage1_[i]);
+            calibWeight.push_back(weights[i]);
+        }
+    // At most kMaxCalibrationLines, those with the largest kappa: more add time, not accuracy.
+    if (calib.size() > kMaxCalibrationLines) {
+        std::vector<size_t> order(calib.size());
+        for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](size_t a, size_t b) { return calibWeight[a] > calibWeight[b]; });
+        std::vector<ChainLine> kept;
+        for (size_t i = 0; i < kMaxCalibrationLines; ++i) kept.push_back(calib[order[i]]);
+        calib.swap(kept);
+    }
     result.calibrationLineCount = static_cast<int>(calib.size());
     double R = Rmed;
     stage("refinement");

@@ -93,6 +93,8 @@ struct ModelEval {
     /** alpha(r) and k = alpha'(r) / r (alpha''(0) at r = 0) at r_vl = R in one evaluation:
         the model functions of camera_models.hpp share their sines and roots here. */
     void alphaSlope(double r, double R, double& alpha, double& k) const;
+    //! alpha(r), alpha'(r) and alpha''(r) at r_vl = R in one evaluation.
+    void alphaDerivatives(double r, double R, double& alpha, double& d1, double& d2) const;
 };
 
 /** Per-point data of one line-image evaluation at a fixed r_vl: the ray (x, s y, -alpha) and

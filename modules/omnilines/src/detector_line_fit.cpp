@@ -71,6 +71,59 @@ void ModelEval::alphaSlope(double r, double R, double& alpha, double& k) const {
     k = r > 1e-9 ? ops->dAlpha(r, p) / r : ops->d2Alpha(0.0, p);
 }
 
+void ModelEval::alphaDerivatives(double r, double R, double& alpha, double& d1, double& d2) const {
+    switch (type) {
+        case MODEL_PARA:
+        case MODEL_STEREOGRAPHIC:
+            alpha = r * r / (2 * R) - R / 2;
+            d1 = r / R;
+            d2 = 1 / R;
+            return;
+        case MODEL_ORTHOGRAPHIC: {
+            // alpha'' = R^2 / (R^2 - r^2)^(3/2)
+            const double q = std::sqrt(R * R - r * r);
+            alpha = -q;
+            d1 = r / q;
+            d2 = R * R / (q * q * q);
+            return;
+        }
+        case MODEL_EQUISOLID: {
+            // alpha'' = 3 F^4 / (2 (F^2 - r^2)^(5/2)), F^2 = 2 R^2
+            const double F2 = 2 * R * R, q = F2 - r * r, sq = std::sqrt(q);
+            alpha = (2 * r * r - F2) / (2 * sq);
+            d1 = r * (3 * F2 - 2 * r * r) / (2 * q * sq);
+            d2 = 3 * F2 * F2 / (2 * q * q * sq);
+            return;
+        }
+        case MODEL_HYPER: {
+            // alpha'' = f^3 / (R (r^2 + f^2)^(3/2))
+            const double f = hyperFocal, q = std::sqrt(r * r + f * f);
+            alpha = f * (q - std::sqrt(R * R + f * f)) / R;
+            d1 = f * r / (R * q);
+            d2 = f * f * f / (R * q * q * q);
+            return;
+        }
+        case MODEL_EQUIANGULAR: {
+            // alpha'' = 2 (1 - x cot x) / (f sin^2 x)
+            const double f = 2 * R / models::kPi, x = r / f;
+            if (x > 1e-4) {
+                const double sn = std::sin(x), cs = std::cos(x), cot = cs / sn;
+                alpha = -f * x * cot;
+                d1 = -cot + x / (sn * sn);
+                d2 = 2 * (1 - x * cot) / (f * sn * sn);
+                return;
+            }
+            break;
+        }
+        default:
+            break;
+    }
+    const models::ModelParams p = params(R);
+    alpha = ops->alpha(r, p);
+    d1 = ops->dAlpha(r, p);
+    d2 = ops->d2Alpha(r, p);
+}
+
 void computeRays(const ModelEval& model, double R, const float* x, const float* y,
                  const std::vector<int>& idx, Point2d pp, PointRays& rays) {
     const size_t n = idx.size();

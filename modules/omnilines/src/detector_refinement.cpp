@@ -15,10 +15,9 @@ namespace omnilines {
 namespace detection {
 
 void alphaAndRDerivatives(const ModelEval& m, double r, double R, AlphaTerms& t) {
-    const models::ModelParams p = m.params(R);
-    t.alpha = m.ops->alpha(r, p);
-    const double d1 = m.ops->dAlpha(r, p);
-    t.k = r > 1e-9 ? d1 / r : m.ops->d2Alpha(0.0, p);
+    double d1, d2;
+    m.alphaDerivatives(r, R, t.alpha, d1, d2);
+    t.k = r > 1e-9 ? d1 / r : d2;  // alpha'(r) / r -> alpha''(0)
     if (m.type == MODEL_HYPER) {
         // alpha = f (q - Q) / R, q = sqrt(r^2 + f^2), Q = sqrt(R^2 + f^2):
         // d alpha / dR = -alpha / R - f / Q;  alpha' = f r / (R q)  =>  dk/dR = -k / R.
@@ -30,7 +29,7 @@ void alphaAndRDerivatives(const ModelEval& m, double r, double R, AlphaTerms& t)
         // d alpha / dR = (alpha - r alpha') / R and d alpha' / dR = -r alpha'' / R, so that
         // dk/dR = -alpha''(r) / R.
         t.dAlphaDR = (t.alpha - r * d1) / R;
-        t.dkDR = -m.ops->d2Alpha(r, p) / R;
+        t.dkDR = -d2 / R;
     }
 }
 
@@ -63,6 +62,8 @@ namespace {
 
 //! Points must stay within this share of the domain radius during the refinement.
 const double kDomainShare = 0.985;
+//! Points per line-image in the refinement: the normal needs few, r_vl gets all lines'.
+const size_t kPointsPerLine = 48;
 
 struct RefineLine {
     Vec3d n0, e1, e2;
@@ -143,7 +144,7 @@ double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvl
         RefineLine L;
         L.n0 = l.normal / norm(l.normal);
         basisOf(L.n0, L.e1, L.e2);
-        const size_t stride = std::max<size_t>(1, l.inliers.size() / 96);
+        const size_t stride = std::max<size_t>(1, l.inliers.size() / kPointsPerLine);
         for (size_t i = 0; i < l.inliers.size(); i += stride) {
             const int g = l.inliers[i];
             L.cx.push_back(chains.x[g] - pp.x);
@@ -173,8 +174,8 @@ double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvl
         opt.set_lower_bounds(lo);
         opt.set_upper_bounds(hi);
         opt.set_maxeval(params.refineMaxEvaluations);
-        opt.set_ftol_rel(1e-12);
-        opt.set_xtol_rel(1e-10);
+        opt.set_ftol_rel(1e-10);
+        opt.set_xtol_rel(1e-9);
         opt.optimize(x, fmin);
     } catch (const std::exception&) {
         // A roundoff-limited stop keeps the best point in x; anything else is checked below.

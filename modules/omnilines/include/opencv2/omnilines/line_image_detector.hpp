@@ -163,7 +163,9 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
     //! @throws cv::Exception if a setting is invalid.
     CV_WRAP virtual void setParams(const Params& params) = 0;
 
-    //! The valid-area mask (255 = valid) the last detect() used.
+    /** @brief The valid-area mask (255 = valid) the last detect() used, already eroded by
+        Params::maskMargin. Passed back as the mask of later frames with maskMargin = 0 it gives
+        the same area without computing it again (with the default margin it shrinks once more). */
     CV_WRAP virtual void getValidArea(OutputArray mask) const = 0;
     /** @brief The edge chains of the last detect() (after splitting) and, for each, whether
         the kappa selection kept it. Indices match DetectedLineImage::chain. */
