@@ -31,6 +31,7 @@ if [ -z "$version" ]; then
   exit 1
 fi
 note "opencv source package: opencv $version"
+note "machine: $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # --- 1. Source: apt-get source with a private, temporary deb-src configuration -------------
 src="$(find "$work/src" -maxdepth 1 -type d -name 'opencv-*' 2>/dev/null | head -n 1 || true)"
@@ -90,7 +91,7 @@ fi
 t0=$(stamp)
 nice -n 19 make -C "$build" -j"$jobs" > "$work/logs/build.log" 2>&1 \
   || { grep -n -E "error|Error" "$work/logs/build.log" | head -n 30 >&2; note "result: build FAILED after $(( $(stamp) - t0 )) s"; exit 1; }
-note "build (make -j$jobs): $(( $(stamp) - t0 )) s"
+note "build (nice -n 19 make -j$jobs): $(( $(stamp) - t0 )) s, load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 t0=$(stamp)
 nice -n 19 make -C "$build" install > "$work/logs/install.log" 2>&1
 note "install: $(( $(stamp) - t0 )) s"

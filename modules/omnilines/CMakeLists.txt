@@ -13,6 +13,8 @@ if(COMMAND ocv_define_module)
     ocv_module_disable(omnilines)
   endif()
   ocv_define_module(omnilines opencv_core opencv_imgproc WRAP python)
+  # The module is C++17; OpenCV 4.x builds its modules as C++11 (CMAKE_CXX_STANDARD 11).
+  set_target_properties(${the_module} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
   if(TARGET NLopt::nlopt_cxx)
     ocv_target_link_libraries(${the_module} PRIVATE NLopt::nlopt_cxx)
   else()
