@@ -77,7 +77,7 @@ TEST_CASE("detector: r_vl and normals of every model on rendered corridors", "[d
         INFO(cameraModelName(model) << " r_vl " << res.rvl << " true " << r.truth.rvl());
         REQUIRE(res.found());
         CHECK(res.refined);
-        CHECK(std::abs(res.rvl / r.truth.rvl() - 1) < 0.003);  // measured <= 0.1 %
+        CHECK(std::abs(res.rvl / r.truth.rvl() - 1) < 0.003);  // measured 0.16 % hyper, <= 0.06 %
         CHECK(res.model == model);
         CHECK(res.principalPoint == kPrincipalPoint);
         CHECK(res.imageSize == kSize);
@@ -87,11 +87,11 @@ TEST_CASE("detector: r_vl and normals of every model on rendered corridors", "[d
             CHECK(cv::norm(l.normal) == Approx(1));
             CHECK(l.normal[2] >= 0);
             CHECK(l.inliers.size() >= 30u);
-            CHECK(l.residual < 1.0);
+            CHECK(l.residual < 1.0);  // measured <= 0.39 px
             CHECK(std::isfinite(l.rvl));
             angles.push_back(closestTruthAngle(r.truth, l.normal));
         }
-        CHECK(medianOf(angles) < 0.2);  // measured <= 0.05 deg
+        CHECK(medianOf(angles) < 0.2);  // measured <= 0.048 deg
     }
 }
 
@@ -104,7 +104,7 @@ TEST_CASE("detector: the three solver choices agree", "[detector]") {
             const DetectionResult res = detectOn(r, p);
             INFO(cameraModelName(model) << " solver " << solver << " r_vl " << res.rvl);
             REQUIRE(res.found());
-            CHECK(std::abs(res.rvl / r.truth.rvl() - 1) < 0.003);
+            CHECK(std::abs(res.rvl / r.truth.rvl() - 1) < 0.003);  // measured <= 0.054 %
         }
     }
 }
@@ -324,6 +324,9 @@ TEST_CASE("detector: real images agree with their masks and across one camera",
             for (const cv::Point2f& q : l.inliers)
                 CHECK(mask.at<uchar>(cvRound(q.y), cvRound(q.x)) == 255);
     }
-    // One camera: the two estimates agree (measured: within 2 %).
-    CHECK(std::abs(rvls[0] / rvls[1] - 1) < 0.05);
+    // One camera: the two estimates agree (measured 311.75 and 311.18 px, 0.2 %; the README of
+    // the images gives about 316 px as a plausibility value).
+    CHECK(std::abs(rvls[0] / rvls[1] - 1) < 0.01);
+    CHECK(rvls[0] > 280);
+    CHECK(rvls[0] < 350);
 }
