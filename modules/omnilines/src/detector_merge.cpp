@@ -15,7 +15,7 @@ namespace detection {
 namespace {
 
 //! Largest angle between two normals of one group, a quick test before the points are checked.
-const double kMaxNormalAngleDeg = 2.0;
+const double kMaxNormalAngleDeg = 0.5;
 //! Share of a piece's points that must lie within the pixel threshold of the group's curve.
 const double kFitShare = 0.9;
 
@@ -45,6 +45,45 @@ double fitShare(const PointRays& rays, const Vec3d& n, double threshold) {
 
 bool similar(const Vec3d& a, const Vec3d& b) {
     return std::abs(a.dot(b)) > std::cos(kMaxNormalAngleDeg * models::kPi / 180);
+}
+
+//! An arc of the great circle of a plane: centre angle and half width, radians.
+struct Arc {
+    double centre, half;
+};
+
+/** The arc covered by the rays on the great circle of @p n (basis as in extentDegrees): the
+    complement of the largest gap between the ray angles. */
+Arc arcOf(const PointRays& rays, const Vec3d& n) {
+    Vec3d e1 = Vec3d(std::abs(n[2]) < 0.9 ? 0 : 1, 0, std::abs(n[2]) < 0.9 ? 1 : 0).cross(n);
+    e1 /= norm(e1);
+    const Vec3d e2 = n.cross(e1);
+    std::vector<double> a;
+    for (size_t i = 0; i < rays.ax.size(); ++i)
+        if (rays.valid[i]) {
+            const Vec3d r(rays.ax[i], rays.ay[i], rays.az[i]);
+            a.push_back(std::atan2(r.dot(e2), r.dot(e1)));
+        }
+    if (a.empty()) return Arc{0, 0};
+    std::sort(a.begin(), a.end());
+    // The largest gap, the wrap-around one included; the arc starts after it.
+    double gap = a.front() + 2 * models::kPi - a.back(), start = a.front();
+    for (size_t i = 1; i < a.size(); ++i)
+        if (a[i] - a[i - 1] > gap) {
+            gap = a[i] - a[i - 1];
+            start = a[i];
+        }
+    const double half = 0.5 * (2 * models::kPi - gap);
+    return Arc{start + half, half};
+}
+
+/** True when the arcs overlap by more than @p tolerance radians. Pieces of one line-image
+    continue each other along the curve; a piece beside a member (the other edge of a band, a
+    parallel line converging toward the same vanishing point) overlaps it. */
+bool overlaps(const Arc& a, const Arc& b, double tolerance) {
+    double d = std::fmod(std::abs(a.centre - b.centre), 2 * models::kPi);
+    if (d > models::kPi) d = 2 * models::kPi - d;
+    return a.half + b.half - d > tolerance;
 }
 
 }  // namespace
@@ -93,20 +132,37 @@ void mergePieces(const EdgeChains& chains, const ModelEval& m, double R, Point2d
         std::vector<int> members{s};
         std::vector<int> points = seed.points;
         Vec3d n = seed.normal;
+        std::vector<Arc> arcs;
+        raysOf(m, R, chains, pp, seed.points, rays);
+        arcs.push_back(arcOf(rays, n));
+        const double tolerance = 1.0 * models::kPi / 180;
         for (int t : order) {
             Piece& p = pieces[t];
             if (p.group >= 0 || !similar(n, p.normal)) continue;
             raysOf(m, R, chains, pp, p.points, rays);
             if (fitShare(rays, n, threshold) < kFitShare) continue;
+            const Arc arc = arcOf(rays, n);
+            bool beside = false;
+            for (const Arc& a : arcs) beside = beside || overlaps(a, arc, tolerance);
+            if (beside) continue;
             // Joined: refit the plane through all the points, and keep it only if every
-            // member still fits it.
+            // member still fits it (no drift toward a neighbouring curve).
             std::vector<int> joined = points;
             joined.insert(joined.end(), p.points.begin(), p.points.end());
             raysOf(m, R, chains, pp, joined, rays);
             Vec3d nj = n;
-            if (!fitNormal(rays, 2, nj) || fitShare(rays, nj, threshold) < kFitShare) continue;
+            if (!fitNormal(rays, 2, nj)) continue;
+            bool allFit = true;
+            for (size_t k = 0; k <= members.size() && allFit; ++k) {
+                const std::vector<int>& pts =
+                    k < members.size() ? pieces[members[k]].points : p.points;
+                raysOf(m, R, chains, pp, pts, rays);
+                allFit = fitShare(rays, nj, threshold) >= kFitShare;
+            }
+            if (!allFit) continue;
             p.group = seed.group;
             members.push_back(t);
+            arcs.push_back(arc);
             points.swap(joined);
             n = nj;
         }
