@@ -153,22 +153,32 @@ void computeRays(const ModelEval& model, double R, const float* x, const float* 
 }
 
 //! Weighted scatter of the valid rays; weights 1 / |grad d|^2 for @p n (unit weights if n = 0).
+//! The six distinct sums are accumulated as scalars: this loop is the detector's hottest
+//! (doc/video.md, profile), and a 3x3 rank-one update per ray costs half as much again.
 static int scatter(const PointRays& rays, const Vec3d& n, Eigen::Matrix3d& M) {
-    M.setZero();
     const bool weighted = n[0] != 0 || n[1] != 0 || n[2] != 0;
+    double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
     int used = 0;
-    for (size_t i = 0; i < rays.ax.size(); ++i) {
+    const size_t count = rays.ax.size();
+    for (size_t i = 0; i < count; ++i) {
         if (!rays.valid[i]) continue;
+        const double ax = rays.ax[i], ay = rays.ay[i], az = rays.az[i];
         double w = 1;
         if (weighted) {
-            const double gx = n[0] - n[2] * rays.k[i] * rays.ax[i];
-            const double gy = n[1] - n[2] * rays.k[i] * rays.ay[i];
+            const double nk = n[2] * rays.k[i];
+            const double gx = n[0] - nk * ax, gy = n[1] - nk * ay;
             w = 1 / std::max(gx * gx + gy * gy, 1e-12);
         }
-        const Eigen::Vector3d a(rays.ax[i], rays.ay[i], rays.az[i]);
-        M.noalias() += w * a * a.transpose();
+        const double wx = w * ax, wy = w * ay, wz = w * az;
+        sxx += wx * ax;
+        sxy += wx * ay;
+        sxz += wx * az;
+        syy += wy * ay;
+        syz += wy * az;
+        szz += wz * az;
         ++used;
     }
+    M << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
     return used;
 }
 
