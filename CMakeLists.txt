@@ -42,6 +42,12 @@ if(OMNILINES_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(test)
+  # cv::omnidir (opencv_contrib's ccalib, in Debian's libopencv-contrib-dev) checks the exported
+  # Mei model (test_export.cpp); OpenCV's package config imports every module it has as a target.
+  if(TARGET opencv_ccalib)
+    target_link_libraries(omnilines_tests PRIVATE opencv_ccalib)
+    target_compile_definitions(omnilines_tests PRIVATE OMNILINES_HAVE_CCALIB)
+  endif()
 endif()
 if(OMNILINES_FUZZ)
   add_subdirectory(fuzz)
