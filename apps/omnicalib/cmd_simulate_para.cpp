@@ -15,7 +15,7 @@ using namespace cv::omnilines;
 struct ParaPointsOptions {
     double rc = 1, fc = 245, sk = 0, cx = 330, cy = 238;
     int lines = 3, points = 100;
-    double arc = 90, fov = 180, sigma = 0, minNz = 0;
+    double arc = 90, fov = 180, sigma = 0, minNz = 0.1;
     long long seed = 1;
     bool gradients = false;
     std::string output, truth;
@@ -128,7 +128,10 @@ void setup(CLI::App& parent) {
     sub->add_option("--arc", o->arc, "theta, visible arc on the sphere in degrees (default 90)");
     sub->add_option("--fov", o->fov, "field of view in degrees (default 180)");
     sub->add_option("--sigma", o->sigma, "Gaussian pixel noise (default 0)");
-    sub->add_option("--min-nz", o->minNz, "reject planes with |n_z| below this (default 0)");
+    sub->add_option("--min-nz", o->minNz,
+                    "reject planes with |n_z| below this (default 0.1: a plane through the "
+                    "mirror axis images as a straight line through the centre, which no conic "
+                    "fit or calibration can use; 0 samples every plane)");
     sub->add_option("--seed", o->seed, "random seed (default 1)");
     sub->add_flag("--with-gradients", o->gradients,
                   "add the columns gu, gv: the unit normal of the true conic at each point");
