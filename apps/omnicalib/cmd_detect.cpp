@@ -8,6 +8,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "detect_batch.hpp"
 #include "detection_yaml.hpp"
 
 namespace omnicalib {
@@ -17,6 +18,9 @@ using namespace cv::omnilines;
 
 struct DetectOptions {
     std::string image;
+    std::vector<std::string> images;  //!< IMAGE...: one image, or a batch (detect_batch.hpp)
+    int jobs = 1;
+    std::string shard;
     std::string model;
     std::string principalPoint;
     std::string mask;
@@ -179,14 +183,44 @@ void runCleanly(const DetectOptions& o) {
     }
 }
 
+//! Several images or a folder: one result per image in the folder -o (detect_batch.hpp).
+void runBatch(const DetectOptions& o) {
+    DetectBatchOptions b;
+    b.inputs = o.images;
+    b.outputDir = o.output;
+    b.model = o.model;
+    b.principalPoint = o.principalPoint;
+    b.mask = o.mask;
+    b.invertMask = o.invertMask;
+    b.hyperFocal = o.hyperFocal;
+    b.hyperFocalGiven = o.hyperFocalGiven;
+    b.solver = o.solver;
+    b.seed = o.seed;
+    b.inlierPoints = o.inlierPoints;
+    if (!o.params.empty()) b.params = readParamsFile(o.params);
+    b.threads = o.threads;
+    b.jobs = o.jobs;
+    b.shard = o.shard;
+    b.overlay = o.overlay;
+    runDetectBatch(b);
+}
+
 void setup(CLI::App& app) {
     auto o = std::make_shared<DetectOptions>();
     CLI::App* sub = app.add_subcommand(
         "detect",
         "Find the line-images (images of straight 3D lines) and r_vl, the radius of the image of "
         "the vanishing line, in one uncalibrated fisheye or catadioptric image [BC §5]");
-    sub->add_option("IMAGE", o->image, "the image (any format OpenCV reads; used in grey)")
+    sub->add_option("IMAGE", o->images,
+                    "the image (any format OpenCV reads; used in grey); several images or a "
+                    "folder run a batch: -o is then a folder (see --jobs)")
         ->required();
+    CLI::Option* jobs = sub->add_option("--jobs", o->jobs,
+                                        "batch: images processed in parallel (one detector each)");
+    CLI::Option* shard = sub->add_option(
+        "--shard", o->shard,
+        "batch: I/N, process only the sorted inputs k with k mod N = I (0 <= I < N), for job "
+        "arrays; the summary is then summary-I-of-N.csv");
     sub->add_option("--model", o->model,
                     "camera model: para, hyper, equiangular, stereographic, orthographic, "
                     "equisolid")
@@ -213,7 +247,9 @@ void setup(CLI::App& app) {
                     "doc/detector.md); --solver, --seed and --hyper-focal override it");
     sub->add_option("--threads", o->threads, "worker threads (0: OpenCV's default)")
         ->capture_default_str();
-    sub->add_option("-o,--output", o->output, "the result (YAML, see doc/file-formats.md)")
+    sub->add_option("-o,--output", o->output,
+                    "the result (YAML, see doc/file-formats.md); in batch mode the output folder: "
+                    "one NAME.yaml per image and summary.csv (image,r_vl,lines,status)")
         ->required();
     sub->add_option("--overlay", o->overlay,
                     "also draw the line-images, the vanishing-line circle and the principal "
@@ -225,8 +261,10 @@ void setup(CLI::App& app) {
         "lines.png\nExit codes: 0 found, 1 no line-image found (or a file could not be "
         "written), 2 bad input. On failure neither output exists afterwards (an older file at "
         "those paths is removed); on success both are replaced atomically.");
-    sub->callback([o, hyperFocal]() {
+    sub->callback([o, hyperFocal, jobs, shard]() {
         o->hyperFocalGiven = hyperFocal->count() > 0;
+        if (isDetectBatch(o->images, jobs->count() > 0, shard->count() > 0)) return runBatch(*o);
+        o->image = o->images.front();
         runCleanly(*o);
     });
 }

@@ -1,0 +1,282 @@
+// omnicalib calibrate-images: one calibration (r_vl and, unless given, the principal point)
+// from several images of one camera, refined jointly over every image's line-images; images
+// that disagree are rejected and listed (cv::omnilines::calibrateFromImages).
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdio>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/omnilines/multi_image_calibration.hpp>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "detect_batch.hpp"
+#include "detection_yaml.hpp"
+
+namespace omnicalib {
+namespace {
+
+using namespace cv::omnilines;
+
+struct CalibrateImagesOptions {
+    std::vector<std::string> inputs;
+    std::string model;
+    std::string principalPoint;
+    std::string mask;
+    double hyperFocal = 0;
+    bool hyperFocalGiven = false;
+    int seed = 1;
+    double rejectSigmas = 4;
+    double rejectRelative = 0.03;
+    int threads = 0;
+    std::string output;
+    std::string perImage;
+};
+
+//! One input as the output lists it.
+struct InputEntry {
+    std::string path;
+    int slot = -1;  //!< index among the readable images, -1 if unreadable
+};
+
+bool endsWithOneOf(const std::string& path, std::initializer_list<const char*> exts) {
+    for (const char* e : exts) {
+        const std::string s = std::string(".") + e;
+        if (path.size() > s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0)
+            return true;
+    }
+    return false;
+}
+
+/** The joint result as a detection file (the keys of `omnicalib detect`, so every command that
+    reads a calibration takes it; lines: the used images' line-images in image order) plus the
+    keys of doc/file-formats.md "Joint calibration". */
+void writeCalibration(cv::FileStorage& fs, const MultiImageCalibration& c,
+                      const std::vector<DetectionResult>& detections,
+                      const std::vector<InputEntry>& entries, int seed) {
+    DetectionResult joint;
+    joint.model = c.model;
+    joint.imageSize = c.imageSize;
+    joint.principalPoint = c.principalPoint;
+    joint.hyperFocal = c.hyperFocal;
+    joint.rvl = c.rvl;
+    joint.rvlMedian = c.rvlMedian;
+    joint.refined = c.refined;
+    const CameraModel camera = c.camera();
+    joint.nativeParameter = camera.nativeParameter();
+    joint.xi = camera.xi();
+    for (const InputEntry& e : entries)
+        if (e.slot >= 0 && c.images[e.slot].used) {
+            const DetectionResult& d = detections[e.slot];
+            joint.lines.insert(joint.lines.end(), d.lines.begin(), d.lines.end());
+            joint.chainCount += d.chainCount;
+            joint.selectedChainCount += d.selectedChainCount;
+            joint.calibrationLineCount += d.calibrationLineCount;
+        }
+    DetectionProvenance prov;
+    prov.solver = "3pt";
+    prov.seed = seed;
+    writeDetection(fs, joint, prov);
+    fs << "images" << c.usedImages;
+    fs << "input_images" << static_cast<int>(entries.size());
+    fs << "joint_lines" << c.usedLines;
+    fs << "r_vl_sigma" << std::max(c.rvlSigmaSpread, c.rvlSigmaCurvature);
+    fs << "r_vl_sigma_spread" << c.rvlSigmaSpread;
+    fs << "r_vl_sigma_curvature" << c.rvlSigmaCurvature;
+    fs << "principal_point_refined" << static_cast<int>(c.principalPointRefined);
+    fs << "principal_point_sigma"
+       << "[:" << c.principalPointSigma.x << c.principalPointSigma.y << "]";
+    fs << "rms_residual" << c.rmsResidual;
+    fs << "rejected"
+       << "[";
+    for (const InputEntry& e : entries) {
+        if (e.slot >= 0 && c.images[e.slot].used) continue;
+        fs << "{:"
+           << "image" << e.path << "reason"
+           << (e.slot < 0 ? std::string("not a readable image") : c.images[e.slot].reason) << "}";
+    }
+    fs << "]";
+    fs << "per_image"
+       << "[";
+    for (const InputEntry& e : entries) {
+        fs << "{:"
+           << "image" << e.path;
+        if (e.slot >= 0) {
+            const ImageCalibrationEstimate& im = c.images[e.slot];
+            fs << "r_vl" << im.rvl << "lines" << im.lines << "used" << static_cast<int>(im.used);
+        } else {
+            fs << "r_vl" << 0.0 << "lines" << 0 << "used" << 0;
+        }
+        fs << "}";
+    }
+    fs << "]";
+}
+
+std::string perImageName(const std::string& image) {
+    const size_t slash = image.find_last_of('/');
+    std::string name = slash == std::string::npos ? image : image.substr(slash + 1);
+    const size_t dot = name.find_last_of('.');
+    if (dot != std::string::npos && dot > 0) name = name.substr(0, dot);
+    return name + ".yaml";
+}
+
+void run(const CalibrateImagesOptions& o) {
+    if (!endsWithOneOf(o.output, {"yaml", "yml", "json", "xml"}))
+        badInput("-o '" + o.output + "' must end in .yaml, .yml, .json or .xml");
+    requireWritable(o.output);
+    if (!o.perImage.empty()) {
+        struct stat st;
+        if (stat(o.perImage.c_str(), &st) == 0) {
+            if (!S_ISDIR(st.st_mode)) badInput("--per-image '" + o.perImage + "' is not a folder");
+        } else {
+            requireWritable(o.perImage);
+        }
+    }
+    const int model = parseModel(o.model);
+    if (model == MODEL_PERSPECTIVE) badInput("--model perspective has no r_vl to calibrate");
+    if (o.hyperFocalGiven && !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0))
+        badInput("--hyper-focal must be a finite number > 0");
+    if (model == MODEL_HYPER && !o.hyperFocalGiven)
+        badInput("--model hyper needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
+    if (o.threads < 0) badInput("--threads must be >= 0");
+    MultiImageCalibrationParams mp;
+    mp.rejectSigmas = requireRange(o.rejectSigmas, 0.5, 100, "--reject-sigmas");
+    mp.rejectRelative = requireRange(o.rejectRelative, 0, 1, "--reject-relative");
+    mp.refinePrincipalPoint = o.principalPoint.empty();
+
+    const std::vector<std::string> paths = expandInputs(o.inputs);
+    if (paths.size() < 2)
+        badInput("calibrate-images needs at least 2 images (" + std::to_string(paths.size()) +
+                 " given); use detect for one");
+    std::vector<InputEntry> entries;
+    std::vector<cv::Mat> images;
+    for (const std::string& p : paths) {
+        InputEntry e;
+        e.path = p;
+        try {
+            images.push_back(readGrayImage(p));
+            e.slot = static_cast<int>(images.size()) - 1;
+        } catch (const CliError&) {
+            e.slot = -1;  // listed as rejected
+        }
+        entries.push_back(e);
+    }
+    if (images.empty())
+        badInput("none of the " + std::to_string(paths.size()) + " inputs is a readable image");
+    const cv::Size size = images.front().size();
+    cv::Point2d pp((size.width - 1) / 2.0, (size.height - 1) / 2.0);
+    if (!o.principalPoint.empty()) pp = parsePoint(o.principalPoint, "--principal-point");
+    for (size_t i = 0; i < images.size(); ++i)
+        if (pp.x < 0 || pp.y < 0 || pp.x > images[i].cols - 1 || pp.y > images[i].rows - 1)
+            badInput("the principal point (" + std::to_string(pp.x) + ", " + std::to_string(pp.y) +
+                     ") lies outside an input of " + std::to_string(images[i].cols) + "x" +
+                     std::to_string(images[i].rows));
+    cv::Mat mask;
+    if (!o.mask.empty()) {
+        mask = readGrayImage(o.mask);
+        for (const cv::Mat& im : images)
+            if (im.size() != mask.size())
+                badInput("--mask '" + o.mask + "' is " + std::to_string(mask.cols) + "x" +
+                         std::to_string(mask.rows) + ", an input image " + std::to_string(im.cols) +
+                         "x" + std::to_string(im.rows));
+        if (cv::countNonZero(mask) == 0) badInput("--mask '" + o.mask + "' has no valid pixel");
+    }
+    LineImageDetector::Params dp;
+    dp.seed = o.seed;
+    if (model == MODEL_HYPER) dp.hyperFocal = o.hyperFocal;
+    if (o.threads > 0) cv::setNumThreads(o.threads);
+
+    MultiImageCalibration calib;
+    std::vector<DetectionResult> detections;
+    Progress progress("calibrate-images", static_cast<long>(2 * images.size()));
+    try {
+        calibrateFromImages(images, model, pp, dp, calib, mp, &detections, mask,
+                            [&](int done, int) { progress.update(done); });
+    } catch (const cv::Exception& e) {
+        couldNotDo("calibration failed: " + e.err);
+    }
+    progress.finish();
+    if (!calib.found()) {
+        std::string why;
+        for (const InputEntry& e : entries)
+            if (e.slot >= 0 && why.empty()) why = calib.images[e.slot].reason;
+        couldNotDo("no calibration from the " + std::to_string(paths.size()) +
+                   " images (first reason: " + why + ")");
+    }
+
+    if (!o.perImage.empty()) {
+        struct stat st;
+        if (stat(o.perImage.c_str(), &st) != 0 && ::mkdir(o.perImage.c_str(), 0777) != 0)
+            couldNotDo("could not create folder '" + o.perImage + "'");
+        for (const InputEntry& e : entries) {
+            if (e.slot < 0 || !detections[e.slot].found()) continue;
+            DetectionProvenance prov;
+            prov.image = e.path;
+            prov.seed = o.seed;
+            prov.solver = "3pt";
+            writeAtomically(o.perImage + "/" + perImageName(e.path), [&](const std::string& t) {
+                cv::FileStorage fs(t, cv::FileStorage::WRITE);
+                if (!fs.isOpened()) couldNotDo("cannot write '" + t + "'");
+                writeDetection(fs, detections[e.slot], prov);
+            });
+        }
+    }
+    writeAtomically(o.output, [&](const std::string& tmp) {
+        cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
+        if (!fs.isOpened()) couldNotDo("cannot write '" + o.output + "'");
+        writeCalibration(fs, calib, detections, entries, o.seed);
+    });
+    std::printf(
+        "%s: r_vl %.2f px +- %.2f (spread) / %.2f (curvature), principal point (%.1f, %.1f)%s, "
+        "%d of %zu images used\n",
+        o.output.c_str(), calib.rvl, calib.rvlSigmaSpread, calib.rvlSigmaCurvature,
+        calib.principalPoint.x, calib.principalPoint.y,
+        calib.principalPointRefined ? " refined" : " given", calib.usedImages, entries.size());
+}
+
+void setup(CLI::App& app) {
+    auto o = std::make_shared<CalibrateImagesOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "calibrate-images",
+        "One calibration (r_vl and the principal point) from several images of one camera: "
+        "line-images in every image, one joint robust refinement, disagreeing images rejected");
+    sub->add_option("IMAGE", o->inputs, "two or more images of one camera, or folders of them")
+        ->required();
+    sub->add_option("--model", o->model,
+                    "camera model: para, hyper, equiangular, stereographic, orthographic, "
+                    "equisolid")
+        ->required();
+    sub->add_option("--principal-point", o->principalPoint,
+                    "U,V in pixels, kept fixed (default: refined jointly from the image centre)");
+    sub->add_option("--mask", o->mask, "valid image area for every image, non-zero = valid");
+    CLI::Option* hyperFocal = sub->add_option(
+        "--hyper-focal", o->hyperFocal, "the focal f of [BC Table 2], required for --model hyper");
+    sub->add_option("--seed", o->seed, "seed of the RANSAC")->capture_default_str();
+    sub->add_option("--reject-sigmas", o->rejectSigmas,
+                    "reject an image whose own r_vl is this many robust sigmas (1.4826 MAD) ...")
+        ->capture_default_str();
+    sub->add_option("--reject-relative", o->rejectRelative,
+                    "... and more than this share from the median of the images")
+        ->capture_default_str();
+    sub->add_option("--threads", o->threads, "worker threads (0: OpenCV's default)")
+        ->capture_default_str();
+    sub->add_option("-o,--output", o->output,
+                    "the calibration (YAML: the keys of detect plus images, rejected, "
+                    "r_vl_sigma..., see doc/file-formats.md)")
+        ->required();
+    sub->add_option("--per-image", o->perImage,
+                    "also write each image's detection (second pass) as NAME.yaml in this folder");
+    sub->footer(
+        "Example: omnicalib calibrate-images shots/ --model equisolid -o calib.yaml\n"
+        "Exit codes: 0 calibrated, 1 no calibration (no image with line-images), 2 bad input. "
+        "Outputs are written atomically; nothing is written on failure.");
+    sub->callback([o, hyperFocal]() {
+        o->hyperFocalGiven = hyperFocal->count() > 0;
+        run(*o);
+    });
+}
+
+const CommandRegistration registration{"calibrate-images", &setup};
+
+}  // namespace
+}  // namespace omnicalib
