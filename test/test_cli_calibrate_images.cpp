@@ -40,7 +40,7 @@ TEST_CASE("omnicalib calibrate-images: joint r_vl, the other camera rejected",
     CHECK(static_cast<int>(fs["input_images"]) == 6);
     const double joint = static_cast<double>(fs["r_vl"]);
     INFO("joint r_vl " << joint << " truth " << rvl);
-    CHECK(std::abs(joint / rvl - 1) < 0.01);  // measured
+    CHECK(std::abs(joint / rvl - 1) < 0.004);  // measured 0.08 %
     CHECK(static_cast<double>(fs["r_vl_sigma"]) > 0);
     const cv::FileNode rejected = fs["rejected"];
     REQUIRE(rejected.size() == 2);

@@ -70,7 +70,7 @@ TEST_CASE("omnicalib detect on a folder: one result per image and a summary row 
         REQUIRE(rows[1 + i].size() == 4);
         CHECK(rows[1 + i][0] == dir + "/in/img" + std::to_string(i) + ".png");
         CHECK(rows[1 + i][3] == "ok");
-        CHECK(std::abs(std::stod(rows[1 + i][1]) / rvl - 1) < 0.03);  // measured < 1 %
+        CHECK(std::abs(std::stod(rows[1 + i][1]) / rvl - 1) < 0.02);  // measured 0.68 %
         CHECK(std::stoi(rows[1 + i][2]) > 3);
     }
     CHECK(rows[4] == std::vector<std::string>{dir + "/in/notes.txt", "", "0", "unreadable"});
@@ -143,4 +143,21 @@ TEST_CASE("omnicalib detect batch: bad input exits 2 with one line and writes no
         CHECK_FALSE(pathExists(dir + "/out.yaml"));
         CHECK(listDir(dir + "/in").size() == 4);
     }
+}
+
+TEST_CASE("omnicalib detect batch without any result exits 1 and keeps the summary",
+          "[cli][batch]") {
+    if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
+    const std::string dir = omnilines_test::scratchDir("cli_batch_none");
+    omnilines_test::writeFile(dir + "/a.txt", "text\n");
+    omnilines_test::writeFile(dir + "/b.png", "not a png\n");
+    const auto r = runOmnicalib(
+        {"detect", dir + "/a.txt", dir + "/b.png", "--model", "para", "-o", dir + "/out"});
+    CHECK(r.exitCode == 1);
+    CHECK(r.errLines() == 1);
+    const auto rows = readCsv(dir + "/out/summary.csv");
+    REQUIRE(rows.size() == 3);
+    CHECK(rows[1][3] == "unreadable");
+    CHECK(rows[2][3] == "unreadable");
+    CHECK(listDir(dir + "/out").size() == 1);
 }

@@ -176,7 +176,30 @@ TEST_CASE("calibrateFromImages on rendered images, one of another camera mixed i
     CHECK_FALSE(c.images[2].used);
     CHECK(c.images[2].reason.find("consensus") != std::string::npos);
     INFO("joint r_vl " << c.rvl << " truth " << rvl);
-    CHECK(std::abs(c.rvl / rvl - 1) < 0.01);  // measured
+    CHECK(std::abs(c.rvl / rvl - 1) < 0.006);  // measured 0.18 %
     CHECK(c.rvlSigmaCurvature > 0);
     CHECK(dets.size() == 5);
+}
+
+TEST_CASE("calibrateFromImages refines the principal point of rendered images",
+          "[multi_image][rendered]") {
+    const cv::Size size(512, 384);
+    const cv::Point2d pp(255.5, 191.5);
+    const double rvl = rvlForImage(size, 0.7);
+    const CameraModel cam(MODEL_EQUISOLID, rvl, pp);
+    std::vector<cv::Mat> images;
+    for (int i = 0; i < 4; ++i) images.push_back(omnilines_test::renderSetImage(cam, size, i));
+    MultiImageCalibrationParams mp;
+    mp.refinePrincipalPoint = true;
+    MultiImageCalibration c;
+    // Started 3.6 px from the truth.
+    calibrateFromImages(images, MODEL_EQUISOLID, pp + cv::Point2d(3, -2),
+                        LineImageDetector::Params(), c, mp);
+    REQUIRE(c.refined);
+    CHECK(c.principalPointRefined);
+    CHECK(c.usedImages == 4);
+    INFO("principal point " << c.principalPoint << ", r_vl " << c.rvl << " truth " << rvl);
+    CHECK(cv::norm(c.principalPoint - pp) < 1.0);  // measured 0.45 px
+    CHECK(std::abs(c.rvl / rvl - 1) < 0.003);      // measured 0.075 %
+    CHECK(c.principalPointSigma.x > 0);
 }
