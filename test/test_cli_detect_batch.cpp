@@ -129,7 +129,11 @@ TEST_CASE("omnicalib detect batch: bad input exits 2 with one line and writes no
         {"-o", dir + "/out", "--model", "perspective"},
         {"-o", dir + "/out", dir + "/in/absent.png"},
         {"-o", dir + "/in"},
+        {"-o", dir + "/out", dir + "/dup/img0.png"},  // two inputs would write img0.yaml
     };
+    REQUIRE(
+        ::system(("mkdir -p '" + dir + "/dup' && cp '" + dir + "/in/img0.png' '" + dir + "/dup/'")
+                     .c_str()) == 0);
     for (const auto& extra : cases) {
         std::vector<std::string> args = base;
         args.insert(args.end(), extra.begin(), extra.end());

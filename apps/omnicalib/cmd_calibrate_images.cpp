@@ -112,14 +112,6 @@ void writeCalibration(cv::FileStorage& fs, const MultiImageCalibration& c,
     fs << "]";
 }
 
-std::string perImageName(const std::string& image) {
-    const size_t slash = image.find_last_of('/');
-    std::string name = slash == std::string::npos ? image : image.substr(slash + 1);
-    const size_t dot = name.find_last_of('.');
-    if (dot != std::string::npos && dot > 0) name = name.substr(0, dot);
-    return name + ".yaml";
-}
-
 void run(const CalibrateImagesOptions& o) {
     if (!endsWithOneOf(o.output, {"yaml", "yml", "json", "xml"}))
         badInput("-o '" + o.output + "' must end in .yaml, .yml, .json or .xml");
@@ -148,6 +140,7 @@ void run(const CalibrateImagesOptions& o) {
     if (paths.size() < 2)
         badInput("calibrate-images needs at least 2 images (" + std::to_string(paths.size()) +
                  " given); use detect for one");
+    if (!o.perImage.empty()) requireDistinctResultNames(paths);
     std::vector<InputEntry> entries;
     std::vector<cv::Mat> images;
     for (const std::string& p : paths) {
@@ -204,28 +197,37 @@ void run(const CalibrateImagesOptions& o) {
                    " images (first reason: " + why + ")");
     }
 
-    if (!o.perImage.empty()) {
-        struct stat st;
-        if (stat(o.perImage.c_str(), &st) != 0 && ::mkdir(o.perImage.c_str(), 0777) != 0)
-            couldNotDo("could not create folder '" + o.perImage + "'");
-        for (const InputEntry& e : entries) {
-            if (e.slot < 0 || !detections[e.slot].found()) continue;
-            DetectionProvenance prov;
-            prov.image = e.path;
-            prov.seed = o.seed;
-            prov.solver = "3pt";
-            writeAtomically(o.perImage + "/" + perImageName(e.path), [&](const std::string& t) {
-                cv::FileStorage fs(t, cv::FileStorage::WRITE);
-                if (!fs.isOpened()) couldNotDo("cannot write '" + t + "'");
-                writeDetection(fs, detections[e.slot], prov);
-            });
-        }
-    }
+    // The calibration first; the per-image files after it, all removed if one fails.
     writeAtomically(o.output, [&](const std::string& tmp) {
         cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
         if (!fs.isOpened()) couldNotDo("cannot write '" + o.output + "'");
         writeCalibration(fs, calib, detections, entries, o.seed);
     });
+    std::vector<std::string> written;
+    try {
+        struct stat st;
+        if (!o.perImage.empty() && stat(o.perImage.c_str(), &st) != 0 &&
+            ::mkdir(o.perImage.c_str(), 0777) != 0)
+            couldNotDo("could not create folder '" + o.perImage + "'");
+        for (const InputEntry& e : entries) {
+            if (o.perImage.empty() || e.slot < 0 || !detections[e.slot].found()) continue;
+            DetectionProvenance prov;
+            prov.image = e.path;
+            prov.seed = o.seed;
+            prov.solver = "3pt";
+            const std::string path = o.perImage + "/" + resultName(e.path);
+            writeAtomically(path, [&](const std::string& t) {
+                cv::FileStorage fs(t, cv::FileStorage::WRITE);
+                if (!fs.isOpened()) couldNotDo("cannot write '" + t + "'");
+                writeDetection(fs, detections[e.slot], prov);
+            });
+            written.push_back(path);
+        }
+    } catch (...) {
+        for (const std::string& w : written) std::remove(w.c_str());
+        std::remove(o.output.c_str());
+        throw;
+    }
     std::printf(
         "%s: r_vl %.2f px +- %.2f (spread) / %.2f (curvature), principal point (%.1f, %.1f)%s, "
         "%d of %zu images used\n",

@@ -48,13 +48,6 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
-//! The result file of @p image: its name without the extension, then ".yaml".
-std::string resultName(const std::string& image) {
-    const std::string name = baseName(image);
-    const size_t dot = name.find_last_of('.');
-    return (dot == std::string::npos || dot == 0 ? name : name.substr(0, dot)) + ".yaml";
-}
-
 //! A CSV field: quoted when it holds a comma, a quote or a line break.
 std::string csvField(const std::string& s) {
     if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -155,6 +148,22 @@ void prepareOutputDir(const DetectBatchOptions& o, const std::vector<std::string
 
 }  // namespace
 
+std::string resultName(const std::string& image) {
+    const std::string name = baseName(image);
+    const size_t dot = name.find_last_of('.');
+    return (dot == std::string::npos || dot == 0 ? name : name.substr(0, dot)) + ".yaml";
+}
+
+void requireDistinctResultNames(const std::vector<std::string>& images) {
+    std::map<std::string, std::string> names;
+    for (const std::string& img : images) {
+        const auto it = names.emplace(resultName(img), img);
+        if (!it.second)
+            badInput("'" + img + "' and '" + it.first->second + "' would both write '" +
+                     resultName(img) + "'");
+    }
+}
+
 bool isDetectBatch(const std::vector<std::string>& inputs, bool jobsGiven, bool shardGiven) {
     if (inputs.size() != 1 || jobsGiven || shardGiven) return true;
     return isDirectory(inputs.front());
@@ -237,13 +246,7 @@ void runDetectBatch(const DetectBatchOptions& o) {
         if (cv::countNonZero(job.mask) == 0) badInput("--mask '" + o.mask + "' has no valid pixel");
     }
     const std::vector<std::string> all = expandInputs(o.inputs);
-    std::map<std::string, std::string> names;
-    for (const std::string& img : all) {
-        const auto it = names.emplace(resultName(img), img);
-        if (!it.second)
-            badInput("'" + img + "' and '" + it.first->second + "' would both write '" +
-                     resultName(img) + "'");
-    }
+    requireDistinctResultNames(all);
     std::vector<std::string> folders;
     for (const std::string& in : o.inputs)
         if (isDirectory(in)) folders.push_back(in);

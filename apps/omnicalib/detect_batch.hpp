@@ -46,6 +46,12 @@ void parseShard(const std::string& text, int& index, int& count);
 //! The entries k of the sorted @p list with k mod count == index.
 std::vector<std::string> shardOf(const std::vector<std::string>& list, int index, int count);
 
+//! The result file name of @p image: its file name without the extension, then ".yaml".
+std::string resultName(const std::string& image);
+
+//! CliError(EXIT_BAD_INPUT) when two of @p images have the same resultName().
+void requireDistinctResultNames(const std::vector<std::string>& images);
+
 //! Runs the batch; throws CliError for bad input (before any file is written).
 void runDetectBatch(const DetectBatchOptions& options);
 
