@@ -85,7 +85,8 @@ TEST_CASE("omnicalib detect writes the result and the overlay", "[cli][detector]
     CHECK(overlay.size() == kSize);
     CHECK(overlay.channels() == 3);
 
-    // Same seed, same file; the default principal point is the image centre.
+    // Same seed, same file; without --principal-point it is estimated (the image is rendered
+    // with the image centre as its principal point).
     const auto again =
         runOmnicalib({"detect", dir + "/img.png", "--model", "equiangular", "--principal-point",
                       pp(), "-o", dir + "/again.yaml", "--inlier-points"});
@@ -98,8 +99,11 @@ TEST_CASE("omnicalib detect writes the result and the overlay", "[cli][detector]
         {"detect", dir + "/img.png", "--model", "equiangular", "-o", dir + "/centre.yaml"});
     REQUIRE(centre.exitCode == 0);
     cv::FileStorage fc(dir + "/centre.yaml", cv::FileStorage::READ);
-    CHECK(static_cast<double>(fc["principal_point"][0]) == Approx((kSize.width - 1) / 2.0));
-    CHECK(static_cast<double>(fc["principal_point"][1]) == Approx((kSize.height - 1) / 2.0));
+    CHECK(static_cast<double>(fc["principal_point"][0]) ==
+          Approx((kSize.width - 1) / 2.0).margin(2.0));
+    CHECK(static_cast<double>(fc["principal_point"][1]) ==
+          Approx((kSize.height - 1) / 2.0).margin(2.0));
+    CHECK(static_cast<std::string>(fc["principal_point_status"]) != "given");
 }
 
 TEST_CASE("omnicalib detect: hyper with its focal, solvers and a params file", "[cli][detector]") {

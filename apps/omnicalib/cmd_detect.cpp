@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "detect_batch.hpp"
+#include "detect_choices.hpp"
 #include "detection_yaml.hpp"
 
 namespace omnicalib {
@@ -92,7 +93,7 @@ void run(const DetectOptions& o, bool& outputsChecked) {
     }
     outputsChecked = true;
 
-    const int model = parseModel(o.model);
+    const int model = o.model == "auto" ? kAutoModel : parseModel(o.model);
     if (model == MODEL_PERSPECTIVE)
         badInput(
             "--model perspective has no r_vl to detect; use para, hyper, equiangular, "
@@ -105,7 +106,8 @@ void run(const DetectOptions& o, bool& outputsChecked) {
     if (!o.params.empty()) params = readParamsFile(o.params);
     params.solver = parseSolver(o.solver);
     params.seed = o.seed;
-    if (model == MODEL_HYPER) params.hyperFocal = o.hyperFocal;
+    if (model == MODEL_HYPER || (model == kAutoModel && o.hyperFocalGiven))
+        params.hyperFocal = o.hyperFocal;
     if (o.threads < 0) badInput("--threads must be >= 0");
 
     const cv::Mat image = readGrayImage(o.image);
@@ -121,7 +123,9 @@ void run(const DetectOptions& o, bool& outputsChecked) {
 
     if (o.threads > 0) cv::setNumThreads(o.threads);
     DetectionResult result;
-    LineImageDetector::create(params)->detect(image, model, pp, result, mask);
+    DetectionChoices choices;
+    detectWithChoices(params, image, mask, model, o.principalPoint.empty() ? nullptr : &pp, result,
+                      choices);
     if (!result.found()) couldNotDo("no line-image found in '" + o.image + "'");
 
     DetectionProvenance prov;
@@ -137,6 +141,7 @@ void run(const DetectOptions& o, bool& outputsChecked) {
             cv::FileStorage fs(tmpYaml, cv::FileStorage::WRITE);
             if (!fs.isOpened()) couldNotDo("could not write '" + o.output + "'");
             writeDetection(fs, result, prov);
+            writeDetectionChoices(fs, choices);
         }
         if (!tmpOverlay.empty()) {
             cv::Mat canvas = image.clone();
@@ -166,7 +171,7 @@ void run(const DetectOptions& o, bool& outputsChecked) {
         "%s: %zu line-images, r_vl %.2f px (%s, own parameter %.2f px), principal point "
         "(%.1f, %.1f)\n",
         o.output.c_str(), result.lines.size(), result.rvl, camera.name().c_str(),
-        result.nativeParameter, pp.x, pp.y);
+        result.nativeParameter, result.principalPoint.x, result.principalPoint.y);
 }
 
 //! Runs the command; on failure removes what an earlier run left at the output paths.
@@ -223,10 +228,13 @@ void setup(CLI::App& app) {
         "arrays; the summary is then summary-I-of-N.csv");
     sub->add_option("--model", o->model,
                     "camera model: para, hyper, equiangular, stereographic, orthographic, "
-                    "equisolid")
+                    "equisolid, or auto (chosen by a penalised residual among para/stereographic, "
+                    "equiangular, orthographic, equisolid, and hyper only with --hyper-focal)")
         ->required();
     sub->add_option("--principal-point", o->principalPoint,
-                    "U,V in pixels (default: the image centre ((w-1)/2, (h-1)/2))");
+                    "U,V in pixels (default: estimated from the line-images, started from the "
+                    "valid-area circle and the image centre; principal_point_status tells "
+                    "whether it is well determined)");
     sub->add_option("--mask", o->mask,
                     "the valid image area, same size as IMAGE, non-zero = valid (default: found "
                     "automatically: the dark surround and the camera's reflection are removed)");

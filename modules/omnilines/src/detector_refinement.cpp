@@ -121,14 +121,14 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
     return f;
 }
 
+}  // namespace
+
 void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2) {
     Vec3d a = std::abs(n[2]) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(1, 0, 0);
     e1 = a.cross(n);
     e1 /= norm(e1);
     e2 = n.cross(e1);
 }
-
-}  // namespace
 
 double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvlHi,
                      const EdgeChains& chains, std::vector<ChainLine>& lines, Point2d pp,

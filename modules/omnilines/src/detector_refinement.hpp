@@ -21,6 +21,10 @@ void alphaAndRDerivatives(const ModelEval& m, double r, double R, AlphaTerms& t)
 double residualAndGradient(const ModelEval& m, double cx, double cy, double R, const Vec3d& n,
                            Vec3d* dn, double* dR);
 
+//! An orthonormal basis (e1, e2) of the plane orthogonal to the unit vector @p n: the local
+//! coordinates of a normal in the refinements.
+void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2);
+
 }  // namespace detection
 }  // namespace omnilines
 }  // namespace cv

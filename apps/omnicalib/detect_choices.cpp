@@ -1,0 +1,63 @@
+// omnicalib detect: the principal point and the model when they are not given
+// (detect_choices.hpp).
+#include "detect_choices.hpp"
+
+#include <cmath>
+
+namespace omnicalib {
+
+using namespace cv::omnilines;
+
+void detectWithChoices(const LineImageDetector::Params& params, const cv::Mat& image,
+                       const cv::Mat& mask, int model, const cv::Point2d* givenPoint,
+                       DetectionResult& result, DetectionChoices& choices) {
+    const cv::Ptr<LineImageDetector> detector = LineImageDetector::create(params);
+    choices = DetectionChoices();
+    if (model == kAutoModel) {
+        ModelSelectionParams sp;
+        sp.estimatePrincipalPoint = givenPoint == nullptr;
+        if (givenPoint) sp.principalPoint = *givenPoint;
+        selectCameraModel(detector, image, sp, result, choices.selection, choices.principalPoint,
+                          mask);
+        choices.modelSelected = true;
+        return;
+    }
+    if (givenPoint) {
+        detector->detect(image, model, *givenPoint, result, mask);
+        choices.principalPoint.principalPoint = *givenPoint;
+        choices.principalPoint.start = *givenPoint;
+        choices.principalPoint.status = PRINCIPAL_POINT_GIVEN;
+        return;
+    }
+    estimatePrincipalPoint(detector, image, model, result, choices.principalPoint, mask);
+}
+
+void writeDetectionChoices(cv::FileStorage& fs, const DetectionChoices& c) {
+    const PrincipalPointEstimate& p = c.principalPoint;
+    fs << "principal_point_status" << principalPointStatusName(p.status);
+    if (p.status != PRINCIPAL_POINT_GIVEN) {
+        fs << "principal_point_start"
+           << "[:" << p.start.x << p.start.y << "]";
+        fs << "principal_point_start_name" << p.startName;
+        if (std::isfinite(p.standardDeviationPx))
+            fs << "principal_point_sd" << p.standardDeviationPx;
+        if (!p.reason.empty()) fs << "principal_point_note" << p.reason;
+    }
+    if (!c.modelSelected) return;
+    const ModelSelection& s = c.selection;
+    fs << "model_selection"
+       << "{";
+    fs << "family" << s.family;
+    fs << "score" << s.score;
+    if (!s.runnerUpFamily.empty()) {
+        fs << "runner_up" << s.runnerUpFamily;
+        fs << "runner_up_score" << s.runnerUpScore;
+    }
+    fs << "scores"
+       << "{";
+    for (const ModelCandidate& m : s.candidates) fs << m.family << m.score;
+    fs << "}";
+    fs << "}";
+}
+
+}  // namespace omnicalib

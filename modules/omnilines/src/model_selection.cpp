@@ -1,0 +1,173 @@
+// selectCameraModel(): the camera model from the line-images. Every candidate family is detected
+// with its own model (and, optionally, its own principal point estimate). The candidates are then
+// compared on the same data: the inlier sets of every line-image any candidate found. Each
+// candidate refits its r_vl and one normal per set (the joint robust refinement of
+// detector_refinement.cpp, at its own principal point) and is scored by the mean truncated
+// squared first-order distance [BC eq 10, 21-22] of all those points: the long arcs found by the
+// right model cannot be followed by one curve of a wrong model, whatever its r_vl.
+#include <algorithm>
+#include <cmath>
+#include <opencv2/omnilines/model_selection.hpp>
+
+#include "detector_internal.hpp"
+
+namespace cv {
+namespace omnilines {
+
+namespace {
+
+using namespace detection;
+
+//! The common point sets: every line-image of every detection, one chain each.
+void commonSets(const std::vector<DetectionResult>& dets, EdgeChains& sets) {
+    sets.clear();
+    for (const DetectionResult& d : dets)
+        for (const DetectedLineImage& l : d.lines) {
+            for (const Point2f& p : l.inliers) {
+                sets.x.push_back(p.x);
+                sets.y.push_back(p.y);
+                sets.dx.push_back(0);
+                sets.dy.push_back(0);
+            }
+            sets.begin.push_back(static_cast<int>(sets.x.size()));
+        }
+}
+
+/** Score of detection @p d on the common sets: r_vl and one normal per set refitted, then the
+    mean of min(e^2, tau^2) over every point (tau^2 outside the model's domain or for a set no
+    plane fits). @p rvl receives the refitted r_vl. */
+double scoreOnSets(const DetectionResult& d, const EdgeChains& sets, double tau, double& rvl) {
+    const double tau2 = tau * tau;
+    rvl = d.rvl;
+    if (!d.found() || sets.x.empty()) return tau2;
+    const ModelEval m(d.model, d.hyperFocal);
+    const Point2d pp = d.principalPoint;
+    const double R0 = d.rvl;
+    std::vector<ChainLine> lines;
+    PointRays rays;
+    auto fitAll = [&](double R) {
+        lines.clear();
+        for (int c = 0; c < sets.count(); ++c) {
+            ChainLine l;
+            l.chain = c;
+            for (int i = sets.begin[c]; i < sets.begin[c + 1]; ++i) l.inliers.push_back(i);
+            computeRays(m, R, sets.x.data(), sets.y.data(), l.inliers, pp, rays);
+            Vec3d n(0, 0, 0);
+            if (!fitNormal(rays, 3, n)) n = Vec3d(0, 0, 1);
+            l.normal = n;
+            lines.push_back(std::move(l));
+        }
+    };
+    fitAll(R0);
+    LineImageDetector::Params params;
+    bool ok = false;
+    const double R = refineJointly(m, R0, R0 / 1.5, R0 * 1.5, sets, lines, pp, params, ok);
+    rvl = R;
+    double sum = 0;
+    size_t count = 0;
+    for (const ChainLine& l : lines) {
+        computeRays(m, R, sets.x.data(), sets.y.data(), l.inliers, pp, rays);
+        Vec3d n = l.normal;
+        fitNormal(rays, 3, n);
+        for (size_t i = 0; i < l.inliers.size(); ++i) {
+            ++count;
+            if (!rays.valid[i]) {
+                sum += tau2;
+                continue;
+            }
+            const double e = approximateDistance(rays, i, n);
+            sum += std::min(e * e, tau2);
+        }
+    }
+    return count ? sum / count : tau2;
+}
+
+}  // namespace
+
+std::string cameraModelFamily(int model) {
+    if (model == MODEL_PARA || model == MODEL_STEREOGRAPHIC) return "para_stereographic";
+    return cameraModelName(model);
+}
+
+void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageIn,
+                       const ModelSelectionParams& params, DetectionResult& result,
+                       ModelSelection& selection, PrincipalPointEstimate& estimate,
+                       InputArray maskIn) {
+    if (detector.empty()) CV_Error(Error::StsBadArg, "selectCameraModel: no detector");
+    const Mat image = imageIn.getMat(), mask = maskIn.getMat();
+    if (image.empty()) CV_Error(Error::StsBadArg, "selectCameraModel: empty image");
+    const bool hyperKnown = detector->getParams().hyperFocal > 0;
+    std::vector<int> wanted = params.candidates;
+    if (wanted.empty()) {
+        wanted = {MODEL_PARA, MODEL_EQUIANGULAR, MODEL_ORTHOGRAPHIC, MODEL_EQUISOLID};
+        if (hyperKnown) wanted.insert(wanted.begin() + 1, MODEL_HYPER);
+    }
+    std::vector<int> models;
+    std::vector<std::string> families;
+    for (int m : wanted) {
+        if (m < 0 || m >= CAMERA_MODEL_COUNT || m == MODEL_PERSPECTIVE)
+            CV_Error_(Error::StsBadArg,
+                      ("selectCameraModel: model %d cannot be a candidate (perspective has no "
+                       "r_vl)",
+                       m));
+        if (m == MODEL_HYPER && !hyperKnown)
+            CV_Error(Error::StsBadArg,
+                     "selectCameraModel: the hyper candidate needs Params::hyperFocal > 0");
+        const std::string f = cameraModelFamily(m);
+        if (std::find(families.begin(), families.end(), f) != families.end()) continue;
+        models.push_back(m);
+        families.push_back(f);
+    }
+    std::vector<DetectionResult> dets(models.size());
+    std::vector<PrincipalPointEstimate> ests(models.size());
+    for (size_t i = 0; i < models.size(); ++i) {
+        if (params.estimatePrincipalPoint) {
+            estimatePrincipalPoint(detector, image, models[i], dets[i], ests[i], mask,
+                                   params.principalPointParams);
+        } else {
+            detector->detect(image, models[i], params.principalPoint, dets[i], mask);
+            ests[i].principalPoint = params.principalPoint;
+            ests[i].start = params.principalPoint;
+            ests[i].status = PRINCIPAL_POINT_GIVEN;
+        }
+    }
+    if (!(params.tauPx > 0) || !std::isfinite(params.tauPx))
+        CV_Error(Error::StsBadArg, "selectCameraModel: tauPx must be a finite number > 0");
+    EdgeChains sets;
+    commonSets(dets, sets);
+    std::vector<double> scores(models.size()), refitted(models.size());
+    for (size_t i = 0; i < models.size(); ++i)
+        scores[i] = scoreOnSets(dets[i], sets, params.tauPx, refitted[i]);
+    selection = ModelSelection();
+    std::vector<size_t> order;
+    for (size_t i = 0; i < models.size(); ++i) {
+        ModelCandidate c;
+        c.model = models[i];
+        c.family = families[i];
+        c.score = scores[i];
+        c.rvl = dets[i].found() ? dets[i].rvl : 0;
+        c.lines = static_cast<int>(dets[i].lines.size());
+        c.principalPoint = dets[i].principalPoint;
+        c.principalPointStatus = ests[i].status;
+        selection.candidates.push_back(c);
+        if (dets[i].found()) order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return scores[a] < scores[b]; });
+    result = DetectionResult();
+    estimate = PrincipalPointEstimate();
+    if (order.empty()) return;
+    const size_t best = order[0];
+    selection.model = models[best];
+    selection.family = families[best];
+    selection.score = scores[best];
+    if (order.size() > 1) {
+        selection.runnerUpFamily = families[order[1]];
+        selection.runnerUpScore = scores[order[1]];
+    }
+    result = dets[best];
+    estimate = ests[best];
+}
+
+}  // namespace omnilines
+}  // namespace cv
