@@ -203,3 +203,39 @@ TEST_CASE("calibrateFromImages refines the principal point of rendered images",
     CHECK(std::abs(c.rvl / rvl - 1) < 0.003);      // measured 0.075 %
     CHECK(c.principalPointSigma.x > 0);
 }
+
+TEST_CASE("the curvature uncertainty of r_vl matches the scatter under independent pixel noise",
+          "[multi_image]") {
+    const CameraModel camera(MODEL_EQUIANGULAR, 300, kPP);
+    std::vector<double> rvls, sigmas;
+    for (unsigned trial = 0; trial < 60; ++trial) {
+        std::mt19937 rng(1000u + trial);
+        std::normal_distribution<double> noise(0, 0.5);
+        std::vector<DetectionResult> dets;
+        for (int i = 0; i < 5; ++i) {
+            DetectionResult d = exactDetection(camera, 4, 0.01, kPP, 200u + i);
+            for (DetectedLineImage& l : d.lines)
+                for (cv::Point2f& p : l.inliers)
+                    p +=
+                        cv::Point2f(static_cast<float>(noise(rng)), static_cast<float>(noise(rng)));
+            dets.push_back(d);
+        }
+        MultiImageCalibration c;
+        calibrateFromDetections(dets, c);
+        REQUIRE(c.refined);
+        rvls.push_back(c.rvl);
+        sigmas.push_back(c.rvlSigmaCurvature);
+    }
+    double mean = 0, meanSigma = 0, var = 0;
+    for (size_t i = 0; i < rvls.size(); ++i) {
+        mean += rvls[i] / rvls.size();
+        meanSigma += sigmas[i] / sigmas.size();
+    }
+    for (double r : rvls) var += (r - mean) * (r - mean) / (rvls.size() - 1);
+    const double ratio = meanSigma / std::sqrt(var);
+    INFO("scatter " << std::sqrt(var) << " px, curvature sigma " << meanSigma << " px");
+    // measured 0.94 (0.95 over 120 trials; the Gauss-Newton sigma^2 (J^T W J)^-1 gave 0.79)
+    CHECK(ratio > 0.75);
+    CHECK(ratio < 1.3);
+    CHECK(std::abs(mean / 300 - 1) < 3 * std::sqrt(var) / 300 + 1e-5);
+}

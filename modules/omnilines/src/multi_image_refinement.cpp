@@ -119,56 +119,73 @@ void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2) {
     e2 = n.cross(e1);
 }
 
-/** Curvature-based uncertainty at x: the Gauss-Newton Hessian J^T W J of the Cauchy cost (IRLS
-    weights w = 1 / (1 + e^2 / c^2)), the normals eliminated by their Schur complement (each
-    line's 2x2 block), times the weighted residual variance. Fills sigmaR, sigmaPrincipalPoint
-    and rms. */
+/** Curvature-based uncertainty at x: the sandwich covariance H^-1 B H^-1 of an M-estimator, with
+    H = sum psi'(e) J J^T the Gauss-Newton curvature of the Cauchy cost (psi = e / q,
+    psi' = (1 - e^2 / c^2) / q^2 clamped at 0, q = 1 + e^2 / c^2) and B = sum psi(e)^2 J J^T,
+    scaled by N / (N - parameters). The normals are eliminated by their Schur complement (each
+    line's 2x2 block): the global rows of H^-1 J_i are S^-1 v_i with v_i = j_g - B_j^T A_j^-1 j_n,
+    so the global block is S^-1 (sum psi^2 v v^T) S^-1. Fills sigmaR, sigmaPrincipalPoint, rms. */
 void curvatureUncertainty(const Objective& P, const std::vector<double>& x, JointSolution& s) {
     const int G = P.offset();  // global parameters: R (and u0, v0), in pixels
-    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(G, G);
-    double weighted = 0, squares = 0;
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(G, G), M = Eigen::MatrixXd::Zero(G, G);
+    double squares = 0;
     size_t count = 0, active = 0;
+    struct Row {
+        Eigen::Vector2d jn;
+        Eigen::VectorXd jg;
+        double psi;
+    };
+    std::vector<Row> rows;
     for (size_t j = 0; j < P.lines.size(); ++j) {
-        if (!P.lines[j].pts.empty()) ++active;
         double len;
         const Vec3d nj = P.normal(j, x.data(), &len);
         Vec3d e1, e2;
         basisOf(nj, e1, e2);
         Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
         Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2, G);
-        Eigen::MatrixXd C = Eigen::MatrixXd::Zero(G, G);
+        rows.clear();
         for (const Point2d& p : P.lines[j].pts) {
             PointTerms t;
             if (!evaluatePoint(P, p.x - s.principalPoint.x, p.y - s.principalPoint.y, s.R, nj, true,
                                t))
                 continue;
-            const double w = 1 / (1 + t.e * t.e / P.c2);
-            Eigen::Vector2d jn(t.dn.dot(e1), t.dn.dot(e2));
-            Eigen::VectorXd jg(G);
-            jg(0) = t.dR;
+            const double u = t.e * t.e / P.c2, q = 1 + u;
+            const double dpsi = std::max(0.0, (1 - u) / (q * q));
+            Row r{Eigen::Vector2d(t.dn.dot(e1), t.dn.dot(e2)), Eigen::VectorXd(G), t.e / q};
+            r.jg(0) = t.dR;
             if (P.withPP) {
-                jg(1) = t.du0;
-                jg(2) = t.dv0;
+                r.jg(1) = t.du0;
+                r.jg(2) = t.dv0;
             }
-            A += w * jn * jn.transpose();
-            B += w * jn * jg.transpose();
-            C += w * jg * jg.transpose();
-            weighted += w * t.e * t.e;
+            A += dpsi * r.jn * r.jn.transpose();
+            B += dpsi * r.jn * r.jg.transpose();
+            S += dpsi * r.jg * r.jg.transpose();
             squares += t.e * t.e;
-            ++count;
+            rows.push_back(r);
         }
+        if (rows.empty()) continue;
+        ++active;
+        count += rows.size();
         const Eigen::FullPivLU<Eigen::Matrix2d> lu(A);
-        S += C;
-        if (lu.isInvertible()) S -= B.transpose() * lu.solve(B);
+        const bool eliminate = lu.isInvertible();
+        Eigen::MatrixXd AinvB = Eigen::MatrixXd::Zero(2, G);
+        if (eliminate) {
+            AinvB = lu.solve(B);
+            S -= B.transpose() * AinvB;
+        }
+        for (const Row& r : rows) {
+            const Eigen::VectorXd v = r.jg - AinvB.transpose() * r.jn;
+            M += r.psi * r.psi * v * v.transpose();
+        }
     }
     if (count == 0) return;
     s.rms = std::sqrt(squares / count);
     const double dof = static_cast<double>(count) - G - 2.0 * active;
     if (!(dof > 0)) return;
-    const double variance = weighted / dof;
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(S);
     if (!lu.isInvertible()) return;
-    const Eigen::MatrixXd cov = variance * lu.inverse();
+    const Eigen::MatrixXd Sinv = lu.inverse();
+    const Eigen::MatrixXd cov = (static_cast<double>(count) / dof) * Sinv * M * Sinv;
     s.sigmaR = std::sqrt(std::max(0.0, cov(0, 0)));
     if (P.withPP)
         s.sigmaPrincipalPoint =

@@ -64,10 +64,11 @@ struct CV_EXPORTS_W_SIMPLE MultiImageCalibration {
     /** Spread-based standard uncertainty of r_vl: 1.4826 MAD of the used images' own r_vl
         divided by sqrt(images) (0 with one image). */
     CV_PROP_RW double rvlSigmaSpread = 0;
-    /** Curvature-based standard uncertainty of r_vl: sqrt of the r_vl entry of
-        sigma^2 (J^T W J)^-1 at the optimum (Gauss-Newton Hessian of the Cauchy cost with the
-        normals marginalised, sigma^2 the weighted residual variance). Assumes independent
-        pixel errors, so it is optimistic for edge pixels (neighbours are correlated). */
+    /** Curvature-based standard uncertainty of r_vl: sqrt of the r_vl entry of the sandwich
+        covariance H^-1 B H^-1 of the robust cost at the optimum (H its Gauss-Newton curvature,
+        B the sum of squared loss derivatives times J J^T, the normals marginalised). Matches the
+        scatter under independent pixel noise; optimistic for edge pixels (neighbours are
+        correlated). */
     CV_PROP_RW double rvlSigmaCurvature = 0;
     //! Curvature-based standard uncertainty of (u0, v0) when refined, else (0, 0).
     CV_PROP_RW Point2d principalPointSigma;
