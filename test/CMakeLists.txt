@@ -18,6 +18,11 @@ if(TARGET omnicalib)
 endif()
 catch_discover_tests(omnilines_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit
                      SKIP_REGULAR_EXPRESSION "\\[SKIPPED\\]")
+# The soak tests (Catch2 tag [soak], hidden from the run above) run only when asked for:
+# `ctest -C soak -L soak` (a test restricted to the configuration "soak" is not run otherwise).
+add_test(NAME soak_detection_2000_frames COMMAND omnilines_tests "[soak]"
+         CONFIGURATIONS soak)
+set_tests_properties(soak_detection_2000_frames PROPERTIES LABELS soak TIMEOUT 1800)
 
 # A downstream consumer: install this build into a scratch prefix, then configure and build
 # samples/ against the installed package with find_package(omnilines), as a user would.

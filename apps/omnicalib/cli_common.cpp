@@ -74,6 +74,10 @@ cv::Mat readGrayImage(const std::string& path) {
         img.release();
     }
     if (img.empty()) badInput("'" + path + "' is not a readable image");
+    // Smaller images hold no line-image (and the detector's corner statistics need 4 px).
+    if (img.cols < 8 || img.rows < 8)
+        badInput("'" + path + "' is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                 " pixels, too small (at least 8x8)");
     return img;
 }
 

@@ -42,7 +42,8 @@ cv::Size parseSize(const std::string& text, const std::string& what);
 double requireRange(double value, double lo, double hi, const std::string& what);
 //! The model id of a command-line model name, or CliError listing the valid names.
 int parseModel(const std::string& name);
-//! Reads an image (any depth, converted to 8-bit grey); CliError naming the file on failure.
+//! Reads an image (any depth, converted to 8-bit grey), at least 8x8 pixels; CliError naming the
+//! file on failure.
 cv::Mat readGrayImage(const std::string& path);
 
 /** @brief Writes a file atomically: @p writer writes to a temporary path next to @p path, which

@@ -50,8 +50,9 @@ void requireFittableLines(const PointsCsv& csv, const std::string& path) {
 }
 
 void run(const CalibrateOptions& o) {
-    if (o.aspectGiven && !(std::isfinite(o.aspectRatio) && o.aspectRatio > 0))
-        badInput("--aspect-ratio must be a finite number > 0 (got " +
+    // r_c^2 of a real camera is near 1; far outside [1e-4, 1e4] the conic fits cannot succeed.
+    if (o.aspectGiven && !(o.aspectRatio >= 1e-4 && o.aspectRatio <= 1e4))
+        badInput("--aspect-ratio must be a finite number in [0.0001, 10000] (got " +
                  std::to_string(o.aspectRatio) + ")");
     cv::Size size;
     if (!o.imageSize.empty()) size = parseSize(o.imageSize, "--image-size");

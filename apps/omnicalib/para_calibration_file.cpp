@@ -46,12 +46,19 @@ ParacatadioptricIntrinsics readParaCalibration(const std::string& path) {
     try {
         const cv::FileNode h = root["H_c"];
         if (!h.empty()) {
-            cv::Mat H;
-            h >> H;
-            if (H.rows != 3 || H.cols != 3 || H.channels() != 1)
+            // Read by hand: `h >> Mat` trusts rows and cols and allocates rows x cols first
+            // (a fuzzed "rows: $" asked for 51 GB).
+            const cv::FileNode rows = h["rows"], cols = h["cols"], data = h["data"];
+            if (!h.isMap() || !rows.isInt() || !cols.isInt() || static_cast<int>(rows) != 3 ||
+                static_cast<int>(cols) != 3 || !data.isSeq() || data.size() != 9)
                 badInput(path + ": 'H_c' must be a 3x3 matrix");
-            H.convertTo(H, CV_64F);
-            p = ParacatadioptricIntrinsics::fromMatrix(cv::Matx33d(H));
+            cv::Matx33d H;
+            for (int i = 0; i < 9; ++i) {
+                if (!data[i].isReal() && !data[i].isInt())
+                    badInput(path + ": 'H_c' must hold 9 numbers");
+                H.val[i] = static_cast<double>(data[i]);
+            }
+            p = ParacatadioptricIntrinsics::fromMatrix(H);
         } else if (!root["f_c"].empty()) {
             p = ParacatadioptricIntrinsics(real(root, "r_c", path), real(root, "f_c", path),
                                            real(root, "s_k", path), real(root, "c_x", path),

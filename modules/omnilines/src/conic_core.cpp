@@ -75,6 +75,11 @@ Vec3d Conic::polar(const Vec3d& point) const {
 }
 
 Vec3d polarLine(const Conic& conic, const Vec3d& point) {
+    if (!conic.isValid())
+        CV_Error(Error::StsBadArg, "polarLine: the conic has non-finite or all-zero coefficients");
+    if (!(std::isfinite(point[0]) && std::isfinite(point[1]) && std::isfinite(point[2])) ||
+        norm(point) == 0)
+        CV_Error(Error::StsBadArg, "polarLine: the point must be finite and non-zero");
     return conic.polar(point);
 }
 

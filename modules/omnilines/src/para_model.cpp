@@ -80,6 +80,7 @@ Vec3d paracatadioptricNormal(const ParacatadioptricIntrinsics& intr, const Conic
 
 bool paracatadioptricProject(const ParacatadioptricIntrinsics& intr, const Vec3d& ray,
                              Point2d& pixel) {
+    intr.validate();
     const double len = norm(ray);
     if (!(len > 0) || !std::isfinite(len)) return false;
     // [BA eq 1] in Barreto's frame (x, -y, z), then eq. 2.
@@ -91,6 +92,9 @@ bool paracatadioptricProject(const ParacatadioptricIntrinsics& intr, const Vec3d
 }
 
 Vec3d paracatadioptricBackProject(const ParacatadioptricIntrinsics& intr, Point2d pixel) {
+    intr.validate();
+    if (!(std::isfinite(pixel.x) && std::isfinite(pixel.y)))
+        CV_Error(Error::StsBadArg, "paracatadioptricBackProject: the pixel must be finite");
     const Vec3d xb = intr.matrix().inv() * Vec3d(pixel.x, pixel.y, 1);
     // h^-1 of [BA eq 25]: (2 x z, 2 y z, z^2 - x^2 - y^2)
     const Vec3d r(2 * xb[0] * xb[2], 2 * xb[1] * xb[2],

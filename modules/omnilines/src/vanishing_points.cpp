@@ -17,6 +17,8 @@ static bool unitOf(const Vec3d& v, Vec3d* unit) {
 
 bool vanishingDirection(const Vec3d& normal1, const Vec3d& normal2, Vec3d& direction,
                         double minAngleDegrees) {
+    if (!std::isfinite(minAngleDegrees))
+        CV_Error(Error::StsBadArg, "vanishingDirection: minAngleDegrees must be finite");
     Vec3d a, b;
     if (!unitOf(normal1, &a) || !unitOf(normal2, &b)) return false;
     const Vec3d d = a.cross(b);

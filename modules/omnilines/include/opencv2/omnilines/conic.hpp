@@ -112,7 +112,8 @@ polished by Newton's method on both equations.
 */
 CV_EXPORTS int intersectConics(const Conic& c1, const Conic& c2, std::vector<ComplexPoint>* out);
 
-/** @brief The polar line C x of the homogeneous point @p point with respect to @p conic. */
+/** @brief The polar line C x of the homogeneous point @p point with respect to @p conic.
+    @throws cv::Exception (StsBadArg) for an invalid conic or a non-finite or zero point. */
 CV_EXPORTS_W Vec3d polarLine(const Conic& conic, const Vec3d& point);
 
 /** @brief The least-squares conic through points that may be complex.

@@ -53,10 +53,12 @@ from H_c^T Omega H_c (eq. 4); unit length, n_z >= 0, camera frame. */
 CV_EXPORTS_W Vec3d paracatadioptricNormal(const ParacatadioptricIntrinsics& intrinsics,
                                           const Conic& conic);
 /** @brief Projects a ray (camera frame) to a pixel by @cite Barreto2006 eq. 1-2.
-@return false for the ray along -z, which the model sends to infinity. */
+@return false for the ray along -z, which the model sends to infinity, and for a zero or
+non-finite ray. @throws cv::Exception for invalid intrinsics (validate()). */
 CV_EXPORTS_W bool paracatadioptricProject(const ParacatadioptricIntrinsics& intrinsics,
                                           const Vec3d& ray, CV_OUT Point2d& pixel);
-//! Unit ray of a pixel: h^-1(H_c^-1 x) of @cite Barreto2006 eq. 25, camera frame.
+/** @brief Unit ray of a pixel: h^-1(H_c^-1 x) of @cite Barreto2006 eq. 25, camera frame.
+    @throws cv::Exception for invalid intrinsics or a non-finite pixel. */
 CV_EXPORTS_W Vec3d paracatadioptricBackProject(const ParacatadioptricIntrinsics& intrinsics,
                                                Point2d pixel);
 

@@ -24,7 +24,7 @@ intersections of the two line-image conics @cite Barreto2006 §6.
 @param normal2 normal of the second.
 @param direction unit direction n1 x n2 / |n1 x n2| (its sign follows the cross product).
 @param minAngleDegrees the planes must differ by at least this angle; a smaller angle (nearly
-       the same line-image) makes the direction meaningless.
+       the same line-image) makes the direction meaningless; cv::Exception if not finite.
 @return false (direction untouched) for zero, non-finite or nearly parallel normals.
 */
 CV_EXPORTS_W bool vanishingDirection(const Vec3d& normal1, const Vec3d& normal2,
