@@ -70,7 +70,7 @@ TEST_CASE("omnicalib detect on a folder: one result per image and a summary row 
         REQUIRE(rows[1 + i].size() == 4);
         CHECK(rows[1 + i][0] == dir + "/in/img" + std::to_string(i) + ".png");
         CHECK(rows[1 + i][3] == "ok");
-        CHECK(std::abs(std::stod(rows[1 + i][1]) / rvl - 1) < 0.02);  // measured 0.68 %
+        CHECK(std::abs(std::stod(rows[1 + i][1]) / rvl - 1) < 0.02);  // measured 0.63 %
         CHECK(std::stoi(rows[1 + i][2]) > 3);
     }
     CHECK(rows[4] == std::vector<std::string>{dir + "/in/notes.txt", "", "0", "unreadable"});
@@ -164,4 +164,23 @@ TEST_CASE("omnicalib detect batch without any result exits 1 and keeps the summa
     CHECK(rows[1][3] == "unreadable");
     CHECK(rows[2][3] == "unreadable");
     CHECK(listDir(dir + "/out").size() == 1);
+}
+
+TEST_CASE("omnicalib detect batch with --model auto records the choice per image", "[cli][batch]") {
+    if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
+    double rvl = 0;
+    const std::string dir = batchInput("cli_batch_auto", &rvl);
+    const auto r = runOmnicalib({"detect", dir + "/in/img0.png", dir + "/in/img1.png", "--model",
+                                 "auto", "-o", dir + "/out", "--jobs", "2"});
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    for (const char* name : {"/out/img0.yaml", "/out/img1.yaml"}) {
+        cv::FileStorage fs(dir + name, cv::FileStorage::READ);
+        REQUIRE(fs.isOpened());
+        // Which family wins on these small images is the selection's business (its own tests);
+        // here: the choice is recorded as by the single-image command.
+        CHECK_FALSE(static_cast<std::string>(fs["model_selection"]["family"]).empty());
+        CHECK_FALSE(static_cast<std::string>(fs["model"]).empty());
+        CHECK_FALSE(static_cast<std::string>(fs["principal_point_status"]).empty());
+    }
 }

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "cli_common.hpp"
+#include "detect_choices.hpp"
 
 namespace omnicalib {
 
@@ -73,7 +74,7 @@ struct Job {
 };
 
 //! Detects one image and writes its result file; every failure becomes the row's status.
-void processImage(const Job& job, LineImageDetector& detector, Row& row) {
+void processImage(const Job& job, Row& row) {
     cv::Mat image;
     try {
         image = readGrayImage(row.image);
@@ -81,9 +82,8 @@ void processImage(const Job& job, LineImageDetector& detector, Row& row) {
         row.status = "unreadable";
         return;
     }
-    cv::Point2d pp((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
+    const cv::Point2d pp = job.pp;
     if (job.ppGiven) {
-        pp = job.pp;
         if (pp.x < 0 || pp.y < 0 || pp.x > image.cols - 1 || pp.y > image.rows - 1) {
             row.status = "principal_point_outside";
             return;
@@ -93,9 +93,12 @@ void processImage(const Job& job, LineImageDetector& detector, Row& row) {
         row.status = "mask_size";
         return;
     }
+    // As the single-image command: the principal point estimated unless given, --model auto.
     DetectionResult result;
+    DetectionChoices choices;
     try {
-        detector.detect(image, job.model, pp, result, job.mask);
+        detectWithChoices(job.params, image, job.mask, job.model, job.ppGiven ? &pp : nullptr,
+                          result, choices);
     } catch (const cv::Exception&) {
         row.status = "failed";
         return;
@@ -115,6 +118,7 @@ void processImage(const Job& job, LineImageDetector& detector, Row& row) {
                             cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
                             if (!fs.isOpened()) couldNotDo("cannot write '" + tmp + "'");
                             writeDetection(fs, result, prov);
+                            writeDetectionChoices(fs, choices);
                         });
     } catch (const std::exception&) {
         row.status = "write_failed";
@@ -228,7 +232,7 @@ void runDetectBatch(const DetectBatchOptions& o) {
     if (!o.shard.empty()) parseShard(o.shard, shardIndex, shardCount);
     Job job;
     job.o = &o;
-    job.model = parseModel(o.model);
+    job.model = o.model == "auto" ? kAutoModel : parseModel(o.model);
     if (job.model == MODEL_PERSPECTIVE) badInput("--model perspective has no r_vl to detect");
     if (o.hyperFocalGiven && !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0))
         badInput("--hyper-focal must be a finite number > 0");
@@ -237,7 +241,8 @@ void runDetectBatch(const DetectBatchOptions& o) {
     job.params = o.params;
     job.params.solver = parseSolver(o.solver);
     job.params.seed = o.seed;
-    if (job.model == MODEL_HYPER) job.params.hyperFocal = o.hyperFocal;
+    if (job.model == MODEL_HYPER || (job.model == kAutoModel && o.hyperFocalGiven))
+        job.params.hyperFocal = o.hyperFocal;
     job.ppGiven = !o.principalPoint.empty();
     if (job.ppGiven) job.pp = parsePoint(o.principalPoint, "--principal-point");
     if (!o.mask.empty()) {
@@ -267,9 +272,8 @@ void runDetectBatch(const DetectBatchOptions& o) {
     std::atomic<size_t> next(0), done(0);
     std::mutex progressMutex;
     auto worker = [&]() {
-        cv::Ptr<LineImageDetector> detector = LineImageDetector::create(job.params);
         for (size_t i = next++; i < rows.size(); i = next++) {
-            processImage(job, *detector, rows[i]);
+            processImage(job, rows[i]);
             const size_t d = ++done;
             std::lock_guard<std::mutex> lock(progressMutex);
             progress.update(static_cast<long>(d));
