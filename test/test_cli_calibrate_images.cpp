@@ -61,6 +61,8 @@ TEST_CASE("omnicalib calibrate-images: bad input exits 2 with one line and write
     const std::string a = dir + "/a.png", b = dir + "/b.png";
     REQUIRE(cv::imwrite(a, omnilines_test::renderSetImage(cam, size, 0)));
     REQUIRE(cv::imwrite(b, omnilines_test::renderSetImage(cam, size, 1)));
+    const std::string small = dir + "/small.png";
+    REQUIRE(cv::imwrite(small, cv::Mat(48, 64, CV_8UC1, cv::Scalar(255))));
     const std::string out = dir + "/c.yaml";
     const std::vector<std::vector<std::string> > cases{
         {"calibrate-images", a, "--model", "equiangular", "-o", out},
@@ -73,12 +75,13 @@ TEST_CASE("omnicalib calibrate-images: bad input exits 2 with one line and write
          "900,10"},
         {"calibrate-images", a, b, "--model", "equiangular", "-o", out, "--reject-sigmas", "0"},
         {"calibrate-images", a, b, "--model", "equiangular", "-o", out, "--per-image", a},
+        {"calibrate-images", a, b, "--model", "equiangular", "-o", out, "--mask", small},
     };
     for (const auto& args : cases) {
         const auto r = runOmnicalib(args);
         INFO(args.back() << "\n" << r.err);
         CHECK(r.exitCode == 2);
         CHECK(r.errLines() == 1);
-        CHECK(listDir(dir).size() == 2);
+        CHECK(listDir(dir).size() == 3);
     }
 }

@@ -159,19 +159,23 @@ void run(const CalibrateImagesOptions& o) {
     const cv::Size size = images.front().size();
     cv::Point2d pp((size.width - 1) / 2.0, (size.height - 1) / 2.0);
     if (!o.principalPoint.empty()) pp = parsePoint(o.principalPoint, "--principal-point");
-    for (size_t i = 0; i < images.size(); ++i)
-        if (pp.x < 0 || pp.y < 0 || pp.x > images[i].cols - 1 || pp.y > images[i].rows - 1)
+    for (const InputEntry& e : entries) {
+        if (e.slot < 0) continue;
+        const cv::Mat& im = images[e.slot];
+        if (pp.x < 0 || pp.y < 0 || pp.x > im.cols - 1 || pp.y > im.rows - 1)
             badInput("the principal point (" + std::to_string(pp.x) + ", " + std::to_string(pp.y) +
-                     ") lies outside an input of " + std::to_string(images[i].cols) + "x" +
-                     std::to_string(images[i].rows));
+                     ") lies outside '" + e.path + "' (" + std::to_string(im.cols) + "x" +
+                     std::to_string(im.rows) + ")");
+    }
     cv::Mat mask;
     if (!o.mask.empty()) {
         mask = readGrayImage(o.mask);
-        for (const cv::Mat& im : images)
-            if (im.size() != mask.size())
+        for (const InputEntry& e : entries)
+            if (e.slot >= 0 && images[e.slot].size() != mask.size())
                 badInput("--mask '" + o.mask + "' is " + std::to_string(mask.cols) + "x" +
-                         std::to_string(mask.rows) + ", an input image " + std::to_string(im.cols) +
-                         "x" + std::to_string(im.rows));
+                         std::to_string(mask.rows) + ", '" + e.path + "' " +
+                         std::to_string(images[e.slot].cols) + "x" +
+                         std::to_string(images[e.slot].rows));
         if (cv::countNonZero(mask) == 0) badInput("--mask '" + o.mask + "' has no valid pixel");
     }
     LineImageDetector::Params dp;
