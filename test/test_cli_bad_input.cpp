@@ -68,6 +68,21 @@ void writeInputs(const std::string& dir) {
     writeFile(dir + "/hc_rows.yaml",
               "%YAML:1.0\n---\nmodel: para\nH_c: !!opencv-matrix\n   rows: $\n   cols: 3\n"
               "   dt: d\n   data: [ 440., 3., 500., 0., 400., 380., 0., 0., 1. ]\n");
+    // Found by fuzz_calibration_yaml: OpenCV 4.6's YAML parser throws std::length_error on this
+    // file; it escaped the readers' cv::Exception handlers (exit 1, "basic_string::_M_create").
+    writeFile(dir + "/length_error.yaml",
+              "%YAML:1.0\n"
+              "---\n"
+              "model: para\n"
+              "r_c: 1.1\n"
+              "f_c5c00_y: 380\n"
+              "H_c: !!opencv-matrix\n"
+              "   rows: 3\n"
+              "   cocols: 3\n"
+              "   : d\n"
+              "   data: [ 440.,\xdf"
+              "3., 500., 0., 40ara\n"
+              "r_c: 1.1, 0., 1. ]\n");
     writeFile(dir + "/hc_big.yaml",
               "%YAML:1.0\n---\nmodel: para\nH_c: !!opencv-matrix\n   rows: 100000\n"
               "   cols: 100000\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n");
@@ -281,6 +296,14 @@ TEST_CASE("CLI bad-input suite: images, numbers, files, videos", "[cli][bad-inpu
          {"fit", in + "/one_line.csv", "--calibration", in + "/hc_big.yaml", "-o", yaml},
          2,
          "H_c"},
+        {"YAML that makes the parser throw std::length_error (export)",
+         {"export", in + "/length_error.yaml", "--to", "colmap", "-o", yaml},
+         2,
+         "malformed"},
+        {"YAML that makes the parser throw std::length_error (fit)",
+         {"fit", in + "/one_line.csv", "--calibration", in + "/length_error.yaml", "-o", yaml},
+         2,
+         "length_error.yaml"},
         {"negative focal (fit)",
          {"fit", in + "/one_line.csv", "--calibration", in + "/negpara.yaml", "-o", yaml},
          2,

@@ -111,7 +111,9 @@ CalibrationFile readCalibrationYaml(const std::string& path) {
     try {
         if (!fs.open(content, cv::FileStorage::READ | cv::FileStorage::MEMORY))
             badInput("calibration '" + path + "' is not a readable YAML/JSON/XML file");
-    } catch (const cv::Exception&) {
+    } catch (const std::exception&) {
+        // cv::Exception, and std::length_error that OpenCV 4.6's YAML parser throws on some
+        // malformed files (found by fuzz_calibration_yaml).
         badInput("calibration '" + path + "' is malformed (not valid YAML/JSON/XML)");
     }
     CalibrationFile out;

@@ -159,7 +159,7 @@ DetectionResult loadDetection(const std::string& path, std::vector<int>* inlierC
     cv::FileStorage fs;
     try {
         fs.open(path, cv::FileStorage::READ);
-    } catch (const cv::Exception&) {
+    } catch (const std::exception&) {  // cv::Exception, or std::length_error from the parser
         badInput("cannot parse detection file '" + path + "'");
     }
     if (!fs.isOpened()) badInput("cannot open detection file '" + path + "'");

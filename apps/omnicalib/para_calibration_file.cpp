@@ -34,7 +34,7 @@ ParacatadioptricIntrinsics readParaCalibration(const std::string& path) {
     cv::FileStorage fs;
     try {
         if (!fs.open(path, cv::FileStorage::READ)) badInput("'" + path + "' is not a YAML file");
-    } catch (const cv::Exception&) {
+    } catch (const std::exception&) {  // cv::Exception, or std::length_error from the parser
         badInput("'" + path + "' is not a valid YAML/XML/JSON file");
     }
     const cv::FileNode root = fs.root();
