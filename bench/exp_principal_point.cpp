@@ -65,18 +65,19 @@ int main(int argc, char** argv) {
     }
     std::fprintf(csv,
                  "model,image,offset_px,true_u0,true_v0,u0,v0,pp_error_px,status,start,sd_px,"
-                 "rounds,rvl_rel_error_pct,centre_rvl_rel_error_pct,ba_pp_error_px,refined_error_"
-                 "px,ms,note\n");
+                 "rounds,rvl_rel_error_pct,centre_rvl_rel_error_pct,ba_pp_error_px,"
+                 "refined_error_px,circle_error_px,ms,note\n");
     std::printf(
         "| model | images | ill-conditioned | median pp error | 90th pct | median abs r_vl "
-        "error | with the image centre | [BA] pp error (median) | ms |\n"
-        "|---|---|---|---|---|---|---|---|---|\n");
+        "error | with the image centre | [BA] pp error (median) | rim circle centre error (median) "
+        "| "
+        "ms |\n|---|---|---|---|---|---|---|---|---|---|\n");
     const Scene scene = Scene::corridor();
     std::vector<int> models = detectionModels();
     if (args.has("model")) models = {cameraModelFromName(args.get("model", ""))};
     for (int model : models) {
         const double hf = model == MODEL_HYPER ? experimentHyperFocal(rvl) : 0;
-        std::vector<double> ppErr, rvlErr, centreErr, baErr, ms;
+        std::vector<double> ppErr, rvlErr, centreErr, baErr, circErr, ms;
         int ill = 0;
         cv::RNG rng(static_cast<uint64>(model) * 977 + 13);
         for (int i = 0; i < images; ++i) {
@@ -116,21 +117,29 @@ int main(int argc, char** argv) {
             }
             centreErr.push_back(cerr);
             baErr.push_back(baE);
+            circErr.push_back(est.validAreaCircleFound ? cv::norm(est.validAreaCentre - truePP)
+                                                       : std::nan(""));
             std::fprintf(
                 csv,
-                "%s,%d,%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%s,%.3g,%d,%.4f,%.4f,%.3f,%.3f,%.0f,%s\n",
+                "%s,%d,%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%s,%.3g,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%.0f,%"
+                "s\n",
                 cameraModelName(model).c_str(), i, offset, truePP.x, truePP.y, est.principalPoint.x,
                 est.principalPoint.y, err, principalPointStatusName(est.status).c_str(),
                 est.startName.c_str(), est.standardDeviationPx, est.rounds, rerr, cerr, baE,
-                cv::norm(est.refinedPoint - truePP), ms.back(), est.reason.c_str());
+                cv::norm(est.refinedPoint - truePP),
+                est.validAreaCircleFound ? cv::norm(est.validAreaCentre - truePP) : std::nan(""),
+                ms.back(), est.reason.c_str());
             std::fflush(csv);
             std::fprintf(stderr, "\r%s: %d/%d   ", cameraModelName(model).c_str(), i + 1, images);
         }
-        std::printf("| %s | %d | %d | %.2f px | %.2f px | %.3f %% | %.3f %% | %s | %.0f |\n",
+        const std::string circles = std::isfinite(median(circErr))
+                                        ? cv::format("%.2f px", median(circErr))
+                                        : std::string("no circle");
+        std::printf("| %s | %d | %d | %.2f px | %.2f px | %.3f %% | %.3f %% | %s | %s | %.0f |\n",
                     cameraModelName(model).c_str(), images, ill, median(ppErr),
                     percentile(ppErr, 0.9), median(rvlErr), median(centreErr),
                     model == MODEL_PARA ? cv::format("%.2f px", median(baErr)).c_str() : "-",
-                    median(ms));
+                    circles.c_str(), median(ms));
         std::fflush(stdout);
     }
     std::fprintf(stderr, "\n");

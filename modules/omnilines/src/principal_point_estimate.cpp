@@ -111,7 +111,9 @@ void iterate(LineImageDetector& detector, const Mat& image, int model, const Mat
         const double moved = norm(next - pp);
         if (moved < 0.05) break;
         if (run.rounds == p.rounds) {
-            if (moved > 0.5) run.reason = "the estimate did not converge";
+            // Still moving after the last round (the detections at two nearby points differ):
+            // the step counts as an uncertainty of half its length.
+            if (moved > 2 * p.maxStandardDeviationPx) run.reason = "the estimate did not converge";
             break;
         }
         pp = next;
@@ -216,6 +218,13 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
     for (size_t i = 0; i < runs.size(); ++i)
         if (runs[i].reason.empty() && (best < 0 || scores[i] < scores[best]))
             best = static_cast<int>(i);
+    // Two accepted runs that end more than 2 px apart: the scores then compare detections of
+    // different inlier sets, and the image-centre run has been seen to win with a point tens of
+    // pixels off (doc/principal-point-and-model.md). The rim circle is the physical prior:
+    // its run (the first) is kept.
+    if (runs.size() == 2 && runs[0].reason.empty() && runs[1].reason.empty() &&
+        norm(runs[0].result.principalPoint - runs[1].result.principalPoint) > 2)
+        best = 0;
     const bool ok = best >= 0;
     if (!ok) best = 0;  // the first start: the valid-area circle when there is one
     const Run& r = runs[best];
