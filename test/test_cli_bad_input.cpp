@@ -83,6 +83,8 @@ void writeInputs(const std::string& dir) {
               "   data: [ 440.,\xdf"
               "3., 500., 0., 40ara\n"
               "r_c: 1.1, 0., 1. ]\n");
+    // Found by fuzz_calibration_yaml: OpenCV 4.6's YAML parser never returns on this file.
+    writeFile(dir + "/never_ends.yaml", " -c\nc\n-");
     writeFile(dir + "/hc_big.yaml",
               "%YAML:1.0\n---\nmodel: para\nH_c: !!opencv-matrix\n   rows: 100000\n"
               "   cols: 100000\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n");
@@ -304,6 +306,16 @@ TEST_CASE("CLI bad-input suite: images, numbers, files, videos", "[cli][bad-inpu
          {"fit", in + "/one_line.csv", "--calibration", in + "/length_error.yaml", "-o", yaml},
          2,
          "length_error.yaml"},
+        {"YAML the parser never finishes (export)",
+         {"export", in + "/never_ends.yaml", "--to", "colmap", "-o", yaml},
+         2,
+         "never_ends.yaml"},
+        {"YAML the parser never finishes (fit)",
+         {"fit", in + "/one_line.csv", "--calibration", in + "/never_ends.yaml", "-o", yaml},
+         2,
+         "never_ends.yaml"},
+        {"YAML the parser never finishes (rectify)", rectify(img, in + "/never_ends.yaml"), 2,
+         "never_ends.yaml"},
         {"negative focal (fit)",
          {"fit", in + "/one_line.csv", "--calibration", in + "/negpara.yaml", "-o", yaml},
          2,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "yaml_guard.hpp"
 
 namespace omnicalib {
 
@@ -107,6 +108,8 @@ std::string readContent(const std::string& path) {
 CalibrationFile readCalibrationYaml(const std::string& path) {
     checkFile(path);
     const std::string content = readContent(path);
+    if (!fileStorageParsesInTime(content, cv::FileStorage::READ | cv::FileStorage::MEMORY))
+        badInput("calibration '" + path + "' is malformed (the YAML/JSON/XML parser does not end)");
     cv::FileStorage fs;
     try {
         if (!fs.open(content, cv::FileStorage::READ | cv::FileStorage::MEMORY))

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "cli_common.hpp"
+#include "yaml_guard.hpp"
 
 namespace omnicalib {
 
@@ -156,6 +157,8 @@ DetectionResult readDetection(const cv::FileNode& root, std::vector<int>* inlier
 DetectionResult loadDetection(const std::string& path, std::vector<int>* inlierCounts) {
     // FileStorage logs its own message on a missing file: check first.
     if (!std::ifstream(path).good()) badInput("cannot open detection file '" + path + "'");
+    if (!fileStorageParsesInTime(path, cv::FileStorage::READ))
+        badInput("cannot parse detection file '" + path + "' (the parser does not end)");
     cv::FileStorage fs;
     try {
         fs.open(path, cv::FileStorage::READ);

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "cli_common.hpp"
+#include "yaml_guard.hpp"
 
 namespace omnicalib {
 
@@ -31,6 +32,8 @@ ParacatadioptricIntrinsics readParaCalibration(const std::string& path) {
     if (stat(path.c_str(), &st) != 0)
         badInput("cannot open '" + path + "': " + std::strerror(errno));
     if (S_ISDIR(st.st_mode)) badInput("'" + path + "' is a directory, not a calibration file");
+    if (!fileStorageParsesInTime(path, cv::FileStorage::READ))
+        badInput("'" + path + "' is not a valid YAML/XML/JSON file (the parser does not end)");
     cv::FileStorage fs;
     try {
         if (!fs.open(path, cv::FileStorage::READ)) badInput("'" + path + "' is not a YAML file");
