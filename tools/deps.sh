@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages omnilines needs to build and test (run as root or with sudo).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libopencv-dev libeigen3-dev libnlopt-cxx-dev
-          libcli11-dev catch2 gnuplot-nox doxygen)
+          libcli11-dev catch2 gnuplot-nox doxygen
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
