@@ -61,7 +61,7 @@ int parseModel(const std::string& name) {
     }
 }
 
-cv::Mat readGrayImage(const std::string& path) {
+cv::Mat readImageFile(const std::string& path, int flags) {
     struct stat st;
     if (stat(path.c_str(), &st) != 0)
         badInput("cannot open '" + path + "': " + std::strerror(errno));
@@ -69,7 +69,7 @@ cv::Mat readGrayImage(const std::string& path) {
     if (st.st_size == 0) badInput("'" + path + "' is an empty file");
     cv::Mat img;
     try {
-        img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+        img = cv::imread(path, flags);
     } catch (const cv::Exception&) {
         img.release();
     }
@@ -79,6 +79,10 @@ cv::Mat readGrayImage(const std::string& path) {
         badInput("'" + path + "' is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
                  " pixels, too small (at least 8x8)");
     return img;
+}
+
+cv::Mat readGrayImage(const std::string& path) {
+    return readImageFile(path, cv::IMREAD_GRAYSCALE);
 }
 
 std::string temporaryPathFor(const std::string& path) {

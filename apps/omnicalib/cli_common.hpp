@@ -42,6 +42,9 @@ cv::Size parseSize(const std::string& text, const std::string& what);
 double requireRange(double value, double lo, double hi, const std::string& what);
 //! The model id of a command-line model name, or CliError listing the valid names.
 int parseModel(const std::string& name);
+/** @brief Reads an image with cv::imread @p flags; CliError(EXIT_BAD_INPUT) naming the file when
+    it is missing, a directory, empty, not a decodable image, or smaller than 8x8 pixels. */
+cv::Mat readImageFile(const std::string& path, int flags);
 //! Reads an image (any depth, converted to 8-bit grey), at least 8x8 pixels; CliError naming the
 //! file on failure.
 cv::Mat readGrayImage(const std::string& path);

@@ -1,11 +1,8 @@
 // omnicalib rectify: perspective, cylindrical or equirectangular views of a calibrated image
 // (cv::remap with the maps of computeRectificationMaps).
-#include <sys/stat.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/omnilines.hpp>
 
@@ -29,23 +26,6 @@ struct RectifyOptions {
     double yaw = 0;
     double pitch = 0;
 };
-
-//! Reads an image as it is (colour, grey, 16-bit): rectification keeps its type.
-cv::Mat readImageAsIs(const std::string& path) {
-    struct stat st;
-    if (stat(path.c_str(), &st) != 0)
-        badInput("cannot open '" + path + "': " + std::strerror(errno));
-    if (S_ISDIR(st.st_mode)) badInput("'" + path + "' is a directory, not an image");
-    if (st.st_size == 0) badInput("'" + path + "' is an empty file");
-    cv::Mat img;
-    try {
-        img = cv::imread(path, cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception&) {
-        img.release();
-    }
-    if (img.empty()) badInput("'" + path + "' is not a readable image");
-    return img;
-}
 
 int parseInterpolation(const std::string& name) {
     if (name == "linear") return cv::INTER_LINEAR;
@@ -94,7 +74,7 @@ void run(const RectifyOptions& o) {
     requireRange(o.yaw, -360, 360, "--yaw");
     requireRange(o.pitch, -180, 180, "--pitch");
     const CalibrationFile calib = readCalibrationYaml(o.calibration);
-    const cv::Mat image = readImageAsIs(o.image);
+    const cv::Mat image = readImageFile(o.image, cv::IMREAD_UNCHANGED);  // keeps colour and depth
     if (image.size() != calib.imageSize)
         badInput("'" + o.image + "' is " + std::to_string(image.cols) + "x" +
                  std::to_string(image.rows) + " but the calibration is for " +
