@@ -307,3 +307,19 @@ TEST_CASE("API validation: synthetic scenes and the detector", "[api][detector]"
          }},
     });
 }
+
+TEST_CASE("API validation: the detector on images of 1 to 7 pixels finds nothing",
+          "[api][detector]") {
+    // Found by the bad-input review: the automatic valid area read 4x4 corners, out of bounds
+    // below 4 px (a raw ROI assertion). Tiny images are valid input without line-images.
+    const cv::Ptr<LineImageDetector> detector = LineImageDetector::create();
+    for (int side = 1; side <= 7; ++side)
+        for (int value : {0, 128, 255}) {
+            INFO("side " << side << " value " << value);
+            const Mat image(side, side + 1, CV_8UC1, Scalar(value));
+            DetectionResult result;
+            REQUIRE_NOTHROW(detector->detect(image, MODEL_EQUIANGULAR,
+                                             Point2d(side / 2.0, (side - 1) / 2.0), result));
+            CHECK_FALSE(result.found());
+        }
+}

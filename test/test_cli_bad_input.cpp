@@ -229,10 +229,11 @@ TEST_CASE("CLI bad-input suite: images, numbers, files, videos", "[cli][bad-inpu
          "--hyper-focal"},
         {"hyper focal negative", detect(img, {"--model", "hyper", "--hyper-focal", "-300"}), 2,
          "--hyper-focal"},
-        // detect takes any finite focal (models caps it at 1e7): with f = 1e308 it finds no
-        // line-image of that camera and says so, exit 1.
-        {"hyper focal 1e308", detect(img, {"--model", "hyper", "--hyper-focal", "1e308"}), 1,
-         "no line-image"},
+        // detect, calibrate-images and models cap the focal at 1e7 px.
+        {"params file the YAML parser never finishes",
+         detect(img, {"--params", in + "/never_ends.yaml"}), 2, "--params"},
+        {"hyper focal 1e308", detect(img, {"--model", "hyper", "--hyper-focal", "1e308"}), 2,
+         "--hyper-focal"},
         {"hyper focal 1e308 (models)",
          {"models", "--model", "hyper", "--rvl", "300", "--hyper-focal", "1e308"},
          2,

@@ -126,8 +126,10 @@ void run(const CalibrateImagesOptions& o) {
     }
     const int model = parseModel(o.model);
     if (model == MODEL_PERSPECTIVE) badInput("--model perspective has no r_vl to calibrate");
-    if (o.hyperFocalGiven && !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0))
-        badInput("--hyper-focal must be a finite number > 0");
+    // The bound of omnicalib models: a focal beyond 1e7 px is a parabolic mirror (use para).
+    if (o.hyperFocalGiven &&
+        !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
+        badInput("--hyper-focal must be a number in (0, 1e7] pixels");
     if (model == MODEL_HYPER && !o.hyperFocalGiven)
         badInput("--model hyper needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
     if (o.threads < 0) badInput("--threads must be >= 0");

@@ -11,6 +11,7 @@
 #include "detect_batch.hpp"
 #include "detect_choices.hpp"
 #include "detection_yaml.hpp"
+#include "yaml_guard.hpp"
 
 namespace omnicalib {
 namespace {
@@ -51,10 +52,13 @@ bool hasExtension(const std::string& path, std::initializer_list<const char*> ex
 LineImageDetector::Params readParamsFile(const std::string& path) {
     // FileStorage logs its own message on a missing file: check first.
     if (!std::ifstream(path).good()) badInput("cannot open --params file '" + path + "'");
+    // OpenCV 4.6's parser can loop forever or throw std:: exceptions on malformed files.
+    if (!fileStorageParsesInTime(path, cv::FileStorage::READ))
+        badInput("cannot parse --params file '" + path + "'");
     cv::FileStorage fs;
     try {
         fs.open(path, cv::FileStorage::READ);
-    } catch (const cv::Exception&) {
+    } catch (const std::exception&) {
         badInput("cannot parse --params file '" + path + "'");
     }
     if (!fs.isOpened()) badInput("cannot open --params file '" + path + "'");
@@ -98,8 +102,10 @@ void run(const DetectOptions& o, bool& outputsChecked) {
         badInput(
             "--model perspective has no r_vl to detect; use para, hyper, equiangular, "
             "stereographic, orthographic or equisolid");
-    if (o.hyperFocalGiven && !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0))
-        badInput("--hyper-focal must be a finite number > 0");
+    // The bound of omnicalib models: a focal beyond 1e7 px is a parabolic mirror (use para).
+    if (o.hyperFocalGiven &&
+        !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
+        badInput("--hyper-focal must be a number in (0, 1e7] pixels");
     if (model == MODEL_HYPER && !o.hyperFocalGiven)
         badInput("--model hyper needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
     LineImageDetector::Params params;

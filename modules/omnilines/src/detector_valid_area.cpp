@@ -38,7 +38,8 @@ static double quantile8u(const Mat& values, double q, int step = 1) {
     darker than the scene marks one. */
 static double surroundThreshold(const Mat& gray, double userThreshold) {
     if (userThreshold > 0) return userThreshold;
-    const int s = std::max(4, std::min(gray.cols, gray.rows) / 32);
+    const int side = std::min(gray.cols, gray.rows);
+    const int s = std::min(side, std::max(4, side / 32));  // a tiny image is one corner
     double corner = 255;
     const Rect corners[4] = {Rect(0, 0, s, s), Rect(gray.cols - s, 0, s, s),
                              Rect(0, gray.rows - s, s, s),
