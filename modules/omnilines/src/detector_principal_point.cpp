@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <nlopt.hpp>
 #include <opencv2/omnilines/principal_point.hpp>
 
+#include "bounded_lbfgs.hpp"
 #include "detector_refinement.hpp"
 #include "principal_point_internal.hpp"
 
@@ -211,25 +211,7 @@ bool refinePrincipalPoint(const DetectionResult& det, double stepPx, int maxLine
     x[0] = std::max(0.0, lo[0]);
     lo[1] = lo[2] = -stepPx;
     hi[1] = hi[2] = stepPx;
-    const double f0 = objective(n, x.data(), nullptr, &P);
-    if (!std::isfinite(f0)) return false;
-    try {
-        nlopt::opt opt(nlopt::LD_LBFGS, n);
-        opt.set_min_objective(objective, &P);
-        opt.set_lower_bounds(lo);
-        opt.set_upper_bounds(hi);
-        opt.set_maxeval(400);
-        opt.set_ftol_rel(1e-12);
-        opt.set_xtol_rel(1e-10);
-        double fmin = f0;
-        opt.optimize(x, fmin);
-    } catch (const std::exception&) {
-        // A roundoff-limited stop keeps the best point in x; checked below.
-    }
-    for (double v : x)
-        if (!std::isfinite(v)) return false;
-    const double f = objective(n, x.data(), nullptr, &P);
-    if (!std::isfinite(f) || f > f0) return false;
+    if (!detection::minimiseBoundedLbfgs(objective, &P, x, lo, hi, 400, 1e-12, 1e-10)) return false;
     pp = Point2d(P.pp0.x + x[1], P.pp0.y + x[2]);
     rvl = P.R0 * std::exp(x[0]);
     covariance = pointCovariance(P, x);

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlopt.hpp>
 
+#include "bounded_lbfgs.hpp"
 #include "detector_internal.hpp"
 
 namespace cv {
@@ -165,25 +165,8 @@ double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvl
     if (std::isfinite(perUnit) && model.type != MODEL_HYPER)
         lo[0] = std::max(lo[0], std::log(maxR / (kDomainShare * perUnit) / R0));
     if (!(lo[0] < 0) || !(hi[0] > 0)) return R0;
-    const double f0 = objective(n, x.data(), nullptr, &P);
-    if (!std::isfinite(f0)) return R0;
-    double fmin = f0;
-    try {
-        nlopt::opt opt(nlopt::LD_LBFGS, n);
-        opt.set_min_objective(objective, &P);
-        opt.set_lower_bounds(lo);
-        opt.set_upper_bounds(hi);
-        opt.set_maxeval(params.refineMaxEvaluations);
-        opt.set_ftol_rel(1e-10);
-        opt.set_xtol_rel(1e-9);
-        opt.optimize(x, fmin);
-    } catch (const std::exception&) {
-        // A roundoff-limited stop keeps the best point in x; anything else is checked below.
-    }
-    for (double v : x)
-        if (!std::isfinite(v)) return R0;
-    fmin = objective(n, x.data(), nullptr, &P);
-    if (!std::isfinite(fmin) || fmin > f0) return R0;
+    if (!minimiseBoundedLbfgs(objective, &P, x, lo, hi, params.refineMaxEvaluations, 1e-10, 1e-9))
+        return R0;
     const double R = R0 * std::exp(x[0]);
     if (!(R > 0) || !std::isfinite(R)) return R0;
     for (size_t j = 0; j < P.lines.size(); ++j) {

@@ -9,8 +9,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <nlopt.hpp>
 
+#include "bounded_lbfgs.hpp"
 #include "detector_refinement.hpp"
 
 namespace cv {
@@ -112,12 +112,7 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
     return f;
 }
 
-void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2) {
-    const Vec3d a = std::abs(n[2]) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(1, 0, 0);
-    e1 = a.cross(n);
-    e1 /= norm(e1);
-    e2 = n.cross(e1);
-}
+using detection::basisOf;
 
 /** Curvature-based uncertainty at x: the sandwich covariance H^-1 B H^-1 of an M-estimator, with
     H = sum psi'(e) J J^T the Gauss-Newton curvature of the Cauchy cost (psi = e / q,
@@ -235,25 +230,9 @@ JointSolution refineAcrossImages(const ModelEval& model, const JointProblem& pro
     // near its limit every first-order distance tends to 0 and a smaller R would win.
     if (bounded) lo[0] = std::max(lo[0], std::log(maxR / (kDomainShare * perUnit) / P.R0));
     if (!(lo[0] < 0)) return s;
-    const double f0 = objective(n, x.data(), nullptr, &P);
-    if (!std::isfinite(f0)) return s;
-    double fmin = f0;
-    try {
-        nlopt::opt opt(nlopt::LD_LBFGS, n);
-        opt.set_min_objective(objective, &P);
-        opt.set_lower_bounds(lo);
-        opt.set_upper_bounds(hi);
-        opt.set_maxeval(problem.maxEvaluations);
-        opt.set_ftol_rel(1e-11);
-        opt.set_xtol_rel(1e-10);
-        opt.optimize(x, fmin);
-    } catch (const std::exception&) {
-        // A roundoff-limited stop keeps the best point in x; anything else is checked below.
-    }
-    for (double v : x)
-        if (!std::isfinite(v)) return s;
-    fmin = objective(n, x.data(), nullptr, &P);
-    if (!std::isfinite(fmin) || fmin > f0) return s;
+    if (!detection::minimiseBoundedLbfgs(objective, &P, x, lo, hi, problem.maxEvaluations, 1e-11,
+                                         1e-10))
+        return s;
     s.R = P.R0 * std::exp(x[0]);
     s.principalPoint = P.pp(x.data());
     for (size_t j = 0; j < P.lines.size(); ++j) {
