@@ -21,7 +21,7 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp}"
 export OPENCV_LOG_LEVEL=ERROR
-scratch="$(mktemp -d /tmp/omnilines-fuzz.XXXXXX)"
+scratch="$(mktemp -d)"  # a fresh scratch folder under $TMPDIR
 failed=0
 for t in "${targets[@]}"; do
   work="$scratch/$t"

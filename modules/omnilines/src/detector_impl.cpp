@@ -45,14 +45,6 @@ void toGray8(const Mat& in, Mat& out) {
 //! The refinement uses at most this many line-images.
 const size_t kMaxCalibrationLines = 32;
 
-double median(std::vector<double> v) {
-    CV_Assert(!v.empty());
-    const size_t h = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + h, v.end());
-    if (v.size() % 2) return v[h];
-    return 0.5 * (v[h] + *std::max_element(v.begin(), v.begin() + h));
-}
-
 class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
   public:
     explicit LineImageDetectorImpl(const Params& p) { setParams(p); }

@@ -72,6 +72,8 @@ double pointsKappa(const EdgeChains& chains, const std::vector<int>& idx, Point2
     reaches half the total. Weights must be >= 0 and not all 0; equal weights give the lower
     median. */
 double weightedMedian(const std::vector<double>& values, const std::vector<double>& weights);
+//! The median of a non-empty set (the mean of the middle two for an even count).
+double median(std::vector<double> values);
 
 /** @brief The chains with the largest kappa whose kappa sum first reaches @p fraction of the
     total (at least one when any chain has kappa > 0), sorted by decreasing kappa.

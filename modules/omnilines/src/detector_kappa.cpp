@@ -100,6 +100,14 @@ std::vector<int> selectChainsByKappa(const std::vector<double>& kappa, double fr
     return chosen;
 }
 
+double median(std::vector<double> v) {
+    CV_Assert(!v.empty());
+    const size_t h = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + h, v.end());
+    if (v.size() % 2) return v[h];
+    return 0.5 * (v[h] + *std::max_element(v.begin(), v.begin() + h));
+}
+
 double weightedMedian(const std::vector<double>& values, const std::vector<double>& weights) {
     CV_Assert(!values.empty() && values.size() == weights.size());
     std::vector<int> order(values.size());

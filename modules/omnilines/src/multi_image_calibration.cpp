@@ -40,14 +40,7 @@ CameraModel MultiImageCalibration::camera() const {
 
 namespace {
 
-//! The median (the mean of the middle two for an even count).
-double median(std::vector<double> v) {
-    CV_Assert(!v.empty());
-    const size_t h = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + h, v.end());
-    if (v.size() % 2) return v[h];
-    return 0.5 * (v[h] + *std::max_element(v.begin(), v.begin() + h));
-}
+using detection::median;
 
 std::string format(const char* fmt, double a, double b, double c) {
     char buf[160];
