@@ -181,7 +181,10 @@ TEST_CASE("valid area: dark surround, camera reflection, user mask, dark corners
     img.setTo(0, diskImage(size, centre, 100, 0, 255));
     cv::circle(img, cv::Point(160, 120), 15, cv::Scalar(10), cv::FILLED);
     cv::Mat valid;
-    computeValidArea(img, cv::Mat(), centre, params, valid);
+    EdgeBuffers edges;
+    ValidArea info;
+    computeEdges(img, params, edges);
+    computeValidArea(img, edges, cv::Mat(), centre, params, valid, info);
     for (int y = 0; y < size.height; ++y)
         for (int x = 0; x < size.width; ++x) {
             const double r = std::hypot(x - centre.x, y - centre.y);
@@ -195,14 +198,15 @@ TEST_CASE("valid area: dark surround, camera reflection, user mask, dark corners
     // A user mask replaces the automatic area, eroded by the margin.
     cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
     mask(cv::Rect(40, 30, 200, 150)).setTo(255);
-    computeValidArea(img, mask, centre, params, valid);
+    computeValidArea(img, edges, mask, centre, params, valid, info);
     CHECK(cv::countNonZero(valid) == (200 - 8) * (150 - 8));
     CHECK(valid.at<uchar>(34, 44) == 255);
     CHECK(valid.at<uchar>(33, 44) == 0);
     // No surround: a dark scene region in a corner (a door) stays valid.
     cv::Mat room(size, CV_8UC1, cv::Scalar(180));
     room(cv::Rect(250, 0, 70, 100)).setTo(55);
-    computeValidArea(room, cv::Mat(), centre, params, valid);
+    computeEdges(room, params, edges);
+    computeValidArea(room, edges, cv::Mat(), centre, params, valid, info);
     CHECK(valid.at<uchar>(50, 290) == 255);
     CHECK(valid.at<uchar>(2, 2) == 0);  // the margin along the image frame
     CHECK(valid.at<uchar>(10, 10) == 255);

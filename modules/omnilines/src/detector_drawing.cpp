@@ -1,6 +1,6 @@
-// drawDetection: an overlay of a DetectionResult: each line-image's whole curve inside the
-// field of view (thin), its inlier arc (thick), the vanishing-line circle and the principal
-// point.
+// drawDetection: an overlay of a DetectionResult: the valid area, each line-image's whole
+// curve inside the field of view (thin), its inlier arc (thick), the vanishing-line circle and
+// the principal point.
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -33,6 +33,29 @@ static void drawPolyline(Mat& img, const std::vector<Point2d>& pts, const Scalar
     }
 }
 
+/** The valid area of the detection: outside the outer border and inside the inner occlusion
+    the image is dimmed, and both circles are drawn (orange, blue), so that a reader sees at once
+    which part of the image the detector looked at. */
+static void drawValidArea(Mat& img, const ValidArea& area, int thickness) {
+    if (!area.outerFound && !area.innerFound) return;
+    Mat keep(img.size(), CV_8UC1, Scalar(area.outerFound ? 0 : 255));
+    if (area.outerFound)
+        circle(keep, fixedPoint(area.outerCentre), cvRound(area.outerRadius * (1 << kShift)),
+               Scalar(255), FILLED, LINE_8, kShift);
+    if (area.innerFound)
+        circle(keep, fixedPoint(area.innerCentre), cvRound(area.innerRadius * (1 << kShift)),
+               Scalar(0), FILLED, LINE_8, kShift);
+    Mat dimmed;
+    img.convertTo(dimmed, -1, 0.45);
+    dimmed.copyTo(img, ~keep);
+    if (area.outerFound)
+        circle(img, fixedPoint(area.outerCentre), cvRound(area.outerRadius * (1 << kShift)),
+               Scalar(0, 140, 255), thickness, LINE_AA, kShift);
+    if (area.innerFound)
+        circle(img, fixedPoint(area.innerCentre), cvRound(area.innerRadius * (1 << kShift)),
+               Scalar(255, 120, 0), thickness, LINE_AA, kShift);
+}
+
 void drawDetection(InputOutputArray image, const DetectionResult& result, int thickness) {
     CV_Assert(!image.empty() && image.depth() == CV_8U &&
               (image.channels() == 1 || image.channels() == 3));
@@ -45,6 +68,7 @@ void drawDetection(InputOutputArray image, const DetectionResult& result, int th
     Mat img = image.getMat();
     const Point2d pp = result.principalPoint;
     const int thin = std::max(1, thickness / 2);
+    drawValidArea(img, result.validArea, thin);
     if (result.found()) {
         const CameraModel camera = result.camera();
         // The farthest image corner bounds the radius worth drawing.

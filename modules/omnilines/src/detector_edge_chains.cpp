@@ -121,10 +121,8 @@ static void splitPoints(const float* dx, const float* dy, int n, int h, double c
     if (runStart >= 0) cuts.push_back(bestAt);
 }
 
-void extractEdgeChains(const Mat& gray, const Mat& valid, const LineImageDetector::Params& params,
-                       EdgeBuffers& buf, EdgeChains& chains) {
-    CV_Assert(gray.type() == CV_8UC1 && valid.size() == gray.size());
-    chains.clear();
+void computeEdges(const Mat& gray, const LineImageDetector::Params& params, EdgeBuffers& buf) {
+    CV_Assert(gray.type() == CV_8UC1);
     if (params.blurSigma > 0)
         GaussianBlur(gray, buf.blurred, Size(0, 0), params.blurSigma);
     else
@@ -132,10 +130,22 @@ void extractEdgeChains(const Mat& gray, const Mat& valid, const LineImageDetecto
     Sobel(buf.blurred, buf.gradX, CV_16S, 1, 0, 3);
     Sobel(buf.blurred, buf.gradY, CV_16S, 0, 1, 3);
     Canny(buf.gradX, buf.gradY, buf.edges, params.cannyLow, params.cannyHigh, true);
+}
 
+void extractEdgeChains(const Mat& gray, const Mat& valid, const LineImageDetector::Params& params,
+                       EdgeBuffers& buf, EdgeChains& chains) {
+    CV_Assert(valid.size() == gray.size());
+    computeEdges(gray, params, buf);
+    linkEdgeChains(valid, params, buf, chains);
+}
+
+void linkEdgeChains(const Mat& valid, const LineImageDetector::Params& params, EdgeBuffers& buf,
+                    EdgeChains& chains) {
+    CV_Assert(valid.size() == buf.edges.size());
+    chains.clear();
     // work: 0 background, 1 unvisited edge, 2 visited; a cleared one-pixel frame removes
     // every bounds check of the linking.
-    const int W = gray.cols, H = gray.rows;
+    const int W = valid.cols, H = valid.rows;
     bitwise_and(buf.edges, valid, buf.work);
     threshold(buf.work, buf.work, 0, 1, THRESH_BINARY);
     buf.work.row(0).setTo(0);

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detector_internal.hpp"
+#include "detector_rvl_consensus.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -44,6 +45,12 @@ void toGray8(const Mat& in, Mat& out) {
 
 //! The refinement uses at most this many line-images.
 const size_t kMaxCalibrationLines = 32;
+//! The joint refinement stays within this relative distance of the consensus at least.
+const double kRefineWindow = 0.03;
+//! Pieces of at least this many points take part in the joining of stage 5.
+const int kMinPiecePoints = 12;
+//! Edge positions are not known better than this (pixels), whatever a line's residual says.
+const double kResidualFloorPx = 0.25;
 
 class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
   public:
@@ -91,6 +98,7 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
         stageStart_ = now;
     }
     std::vector<StageTime> times_;
+    DetectorDiagnostics diagnostics_;
 
   private:
     int64 stageStart_ = 0;
@@ -169,9 +177,27 @@ void LineImageDetectorImpl::finishLines(const ModelEval& m, double R, Point2d pp
                      });
 }
 
+//! Removes the joined candidates that are still shorter than a line-image (minInliers points,
+//! minExtentDegrees on their great circle).
+void dropShortLines(const EdgeChains& chains, const ModelEval& m, Point2d pp,
+                    const LineImageDetector::Params& params, std::vector<ChainLine>& lines) {
+    PointRays rays;
+    size_t kept = 0;
+    for (size_t i = 0; i < lines.size(); ++i) {
+        ChainLine& l = lines[i];
+        if (static_cast<int>(l.inliers.size()) < params.minInliers) continue;
+        computeRays(m, l.rvl, chains.x.data(), chains.y.data(), l.inliers, pp, rays);
+        if (extentDegrees(rays, l.normal) < params.minExtentDegrees) continue;
+        if (kept != i) lines[kept] = std::move(l);
+        ++kept;
+    }
+    lines.resize(kept);
+}
+
 void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, DetectionResult& result,
                                    InputArray mask) {
     times_.clear();
+    diagnostics_ = DetectorDiagnostics();
     stage("input");
     checkInputs(image, model, pp, mask);
     result = DetectionResult();
@@ -180,17 +206,20 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     result.principalPoint = pp;
     result.hyperFocal = model == MODEL_HYPER ? params_.hyperFocal : 0;
 
-    // Stages 1-3: valid area, edge chains, no circles about the principal point.
+    // Stages 1-3: edges, valid area, edge chains, no circles about the principal point.
     stage("valid area");
-    computeValidArea(gray_, userMask_, pp, params_, valid_);
+    computeEdges(gray_, params_, edgeBuffers_);
+    computeValidArea(gray_, edgeBuffers_, userMask_, pp, params_, valid_, result.validArea);
     stage("edge chains");
-    extractEdgeChains(gray_, valid_, params_, edgeBuffers_, unfiltered_);
+    linkEdgeChains(valid_, params_, edgeBuffers_, unfiltered_);
     stage("chain selection");
     chains_.clear();
     for (int c = 0; c < unfiltered_.count(); ++c) {
         if (params_.rejectConcentricChains &&
-            isConcentricCircle(unfiltered_, c, pp, 3.0, 20 * models::kPi / 180))
+            isConcentricCircle(unfiltered_, c, pp, 3.0, 20 * models::kPi / 180)) {
+            ++result.rejected.concentricChains;
             continue;
+        }
         for (int i = unfiltered_.begin[c]; i < unfiltered_.begin[c + 1]; ++i) {
             chains_.x.push_back(unfiltered_.x[i]);
             chains_.y.push_back(unfiltered_.y[i]);
@@ -214,32 +243,65 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     const double lo = params_.rvlMin > 0 ? params_.rvlMin : 0.1 * halfDiagonal;
     const double hi = params_.rvlMax > 0 ? params_.rvlMax : 10 * halfDiagonal;
     stage("ransac");
-    ransacUncalibrated(chains_, selected, model, pp, lo, hi, params_, stage1_);
-    if (stage1_.empty()) return stage(nullptr);
-    // The median of [BC §5], each line-image weighted by its own kappa: a short or nearly
-    // radial line-image carries little information on r_vl and its estimate scatters most.
-    std::vector<double> rvls, weights;
-    for (const ChainLine& l : stage1_) {
-        rvls.push_back(l.rvl);
-        weights.push_back(pointsKappa(chains_, l.inliers, pp));
+    // Pieces shorter than a line-image are extracted too when they may be joined (a chessboard
+    // row is many square edges); only their unions have to be line-images.
+    LineImageDetector::Params pieceParams = params_;
+    if (params_.mergePieces) {
+        pieceParams.minInliers = std::max(kMinPiecePoints, params_.minInliers / 2);
+        pieceParams.minExtentDegrees = 0.5 * params_.minExtentDegrees;
     }
-    const double Rmed = weightedMedian(rvls, weights);
-    result.rvlMedian = Rmed;
-
-    // Stage 6: joint refinement over the line-images that agree with the median: within
-    // 3 robust standard deviations (1.4826 MAD), and never less than 2% of it.
+    ransacUncalibrated(chains_, selected, model, pp, lo, hi, pieceParams, stage1_);
+    // Rejections are counted once per candidate: at the final extraction, which sees every
+    // chain again, or here when there is none.
+    RejectionCounts stage1Rejected;
+    countRejected(stage1_, stage1Rejected);
+    if (!params_.reextract) {
+        result.rejected.concentric += stage1Rejected.concentric;
+        result.rejected.curved += stage1Rejected.curved;
+    }
+    if (stage1_.empty()) return stage(nullptr);
+    // r_vl: [BC §5] takes the median of the line-images' own r_vl; here each vote counts as
+    // much as its curvature information fixes r_vl, in a robust random-effects mean
+    // (detector_rvl_consensus.hpp).
     const ModelEval m(model, result.hyperFocal);
-    std::vector<double> deviation;
-    for (double r : rvls) deviation.push_back(std::abs(r - Rmed));
-    const double gate = std::max(3 * 1.4826 * median(deviation), 0.02 * Rmed);
+    std::vector<RvlVote> votes;
+    auto vote = [&]() {
+        votes.assign(stage1_.size(), RvlVote());
+        for (size_t i = 0; i < stage1_.size(); ++i) {
+            votes[i].rvl = stage1_[i].rvl;
+            votes[i].sigma = ownRvlSigma(m, stage1_[i].rvl, stage1_[i].normal, chains_,
+                                         stage1_[i].inliers, pp, kResidualFloorPx, 128, nullptr);
+        }
+        return combineRvlVotes(votes);
+    };
+    // The pieces of one 3D line joined at the provisional r_vl, then the votes again.
+    if (params_.mergePieces) {
+        joinPieces(chains_, m, vote().rvl, lo, hi, pp, params_, stage1_);
+        dropShortLines(chains_, m, pp, params_, stage1_);
+        if (stage1_.empty()) return stage(nullptr);
+        stage("join");
+    }
+    const RvlConsensus consensus = vote();
+    result.rvlMedian = consensus.rvl;
+    result.rvlSigma = consensus.sigma;
+    const double Rmed = consensus.rvl;
+    diagnostics_.votes = votes;
+    diagnostics_.consensus = consensus;
+    diagnostics_.voteInliers.clear();
+    for (const ChainLine& l : stage1_) diagnostics_.voteInliers.push_back(l.inliers.size());
+
+    // Stage 6: joint refinement over the line-images that agree with the consensus, at most
+    // kMaxCalibrationLines of them, the most informative: more add time, not accuracy.
     std::vector<ChainLine> calib;
     std::vector<double> calibWeight;
-    for (size_t i = 0; i < stage1_.size(); ++i)
-        if (std::abs(stage1_[i].rvl - Rmed) <= gate) {
-            calib.push_back(stage1_[i]);
-            calibWeight.push_back(weights[i]);
+    for (size_t i = 0; i < stage1_.size(); ++i) {
+        if (!consensus.inlier[i]) {
+            ++result.rejected.rvlOutliers;
+            continue;
         }
-    // At most kMaxCalibrationLines, those with the largest kappa: more add time, not accuracy.
+        calib.push_back(stage1_[i]);
+        calibWeight.push_back(1 / (votes[i].sigma * votes[i].sigma));
+    }
     if (calib.size() > kMaxCalibrationLines) {
         std::vector<size_t> order(calib.size());
         for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -254,8 +316,21 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     stage("refinement");
     if (params_.refine) {
         bool ok = false;
-        R = refineJointly(m, Rmed, lo, hi, chains_, calib, pp, params_, ok);
-        result.refined = ok;
+        // The refinement polishes the consensus; it may not leave its confidence interval
+        // (4 sigma, at least 3 %): a wrong principal point or a real lens makes every
+        // line-image misfit a little, and the misfit always shrinks toward the model's fold, so
+        // an unbounded refinement can run far from what the votes say.
+        const double window = std::exp(
+            std::min(std::log(1.5), std::max(kRefineWindow, 4 * consensus.sigma / consensus.rvl)));
+        const double Rref =
+            refineJointly(m, Rmed, std::max(lo, Rmed / window), std::min(hi, Rmed * window),
+                          chains_, calib, pp, params_, ok);
+        // A refinement that leaves the consensus by more than twice its sigma was pulled there
+        // by the misfit, not led by the votes: the consensus stands.
+        const bool agrees = std::abs(Rref - Rmed) <= 2 * consensus.sigma + 1e-3 * Rmed;
+        result.refined = ok && agrees;
+        if (result.refined) R = Rref;
+        diagnostics_.refinedRvl = Rref;
     }
 
     // Re-extraction with the final calibration, over every chain.
@@ -264,6 +339,7 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
         std::vector<int> all(chains_.count());
         for (int c = 0; c < chains_.count(); ++c) all[c] = c;
         ransacCalibrated(chains_, all, m, R, pp, params_, final_);
+        countRejected(final_, result.rejected);
         if (params_.mergePieces) mergePieces(chains_, m, R, pp, params_, final_);
     } else {
         final_ = calib;
@@ -284,6 +360,11 @@ namespace detection {
 std::vector<StageTime> lastStageTimes(const LineImageDetector& detector) {
     const auto* impl = dynamic_cast<const LineImageDetectorImpl*>(&detector);
     return impl ? impl->times_ : std::vector<StageTime>();
+}
+
+DetectorDiagnostics lastDiagnostics(const LineImageDetector& detector) {
+    const auto* impl = dynamic_cast<const LineImageDetectorImpl*>(&detector);
+    return impl ? impl->diagnostics_ : DetectorDiagnostics();
 }
 }  // namespace detection
 

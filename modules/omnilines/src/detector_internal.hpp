@@ -39,17 +39,27 @@ struct EdgeBuffers {
     EdgeChains raw;  //!< chains before splitting
 };
 
-/** @brief The valid image area (255 valid, 0 not) [BC §5 preprocessing].
-    With @p userMask (non-zero = valid) it is that mask; otherwise the dark surround is removed:
-    pixels brighter than a threshold, their largest connected component, holes filled except a
-    dark hole around the principal point (the camera's reflection in a mirror). The result is
-    then eroded by params.maskMargin pixels. */
-void computeValidArea(const Mat& gray, const Mat& userMask, Point2d principalPoint,
-                      const LineImageDetector::Params& params, Mat& valid);
+//! Stage 1: the blurred image, its Sobel gradients and Canny edges, into @p buffers.
+void computeEdges(const Mat& gray, const LineImageDetector::Params& params, EdgeBuffers& buffers);
 
-/** @brief Canny edges linked into chains with a low-pass filtered gradient orientation, split
-    where the orientation jumps; chains shorter than params.minChainLength are dropped.
-    Edges outside @p valid are removed before linking. */
+/** @brief Stage 2: the valid image area (255 valid, 0 not) [BC §5 preprocessing].
+    With @p userMask it is that mask, of the polarity params.maskPolarity says (decided from the
+    image under MASK_POLARITY_AUTO: the valid side has the denser edges). Otherwise the dark
+    surround is removed (pixels brighter than a threshold, holes filled except a dark hole
+    around the principal point: the camera's reflection in a mirror), and the outer border and
+    the inner occlusion (findImageBorders(), detector_borders.hpp) are cut away. The result is
+    then eroded by params.maskMargin pixels. @p info describes what was decided. */
+void computeValidArea(const Mat& gray, const EdgeBuffers& edges, const Mat& userMask,
+                      Point2d principalPoint, const LineImageDetector::Params& params, Mat& valid,
+                      ValidArea& info);
+
+/** @brief Stage 3: the edges of @p buffers (computeEdges()) inside @p valid linked into chains
+    with a low-pass filtered gradient orientation, split where the orientation jumps; chains
+    shorter than params.minChainLength are dropped. */
+void linkEdgeChains(const Mat& valid, const LineImageDetector::Params& params, EdgeBuffers& buffers,
+                    EdgeChains& chains);
+
+//! computeEdges() then linkEdgeChains(), for an image on its own.
 void extractEdgeChains(const Mat& gray, const Mat& valid, const LineImageDetector::Params& params,
                        EdgeBuffers& buffers, EdgeChains& chains);
 
@@ -80,6 +90,9 @@ double median(std::vector<double> values);
     Ties are broken by chain index so the selection is deterministic. */
 std::vector<int> selectChainsByKappa(const std::vector<double>& kappa, double fraction);
 
+//! Elevations (angle from the axis) beyond this are never fitted (ModelEval::maxFitRadius()).
+const double kMaxFitElevation = 140 * models::kPi / 180;
+
 //! A camera described by its model functions, for fast evaluation at many r_vl.
 struct ModelEval {
     const models::ModelOps* ops = nullptr;
@@ -92,6 +105,12 @@ struct ModelEval {
     models::ModelParams params(double R) const { return models::ModelParams{R, hyperFocal}; }
     //! The largest radius inside the domain for r_vl = R (infinity where unbounded).
     double maxRadius(double R) const;
+    /** The largest radius a fit may use at r_vl = R: the image of kMaxFitElevation, or 10 deg
+        inside the domain's elevation limit. Beyond it the projection squeezes so many directions
+        into the image (near the antipode of equiangular and equisolid, near 90 deg of
+        orthographic) that near-radial planes fit any curve there, and a fit that may move its
+        points there by lowering r_vl always does. Linear in R except for hyper. */
+    double maxFitRadius(double R) const;
     /** alpha(r) and k = alpha'(r) / r (alpha''(0) at r = 0) at r_vl = R in one evaluation:
         the model functions of camera_models.hpp share their sines and roots here. */
     void alphaSlope(double r, double R, double& alpha, double& k) const;
@@ -126,6 +145,18 @@ inline double approximateDistance(const PointRays& rays, size_t i, const Vec3d& 
     360 minus the largest angular gap between them, so the points may come in any order. */
 double extentDegrees(const PointRays& rays, const Vec3d& n);
 
+/** @brief The sorted angles (radians) of the valid rays on the great circle of the plane @p n,
+    in a fixed basis of that plane; at most about @p maxRays of them, evenly subsampled. */
+void greatCircleAngles(const PointRays& rays, const Vec3d& n, std::vector<double>& angles,
+                       size_t maxRays = static_cast<size_t>(-1));
+
+/** @brief The arc the valid rays cover on the great circle of @p n: the complement of the largest
+    gap between their angles (greatCircleAngles()), from @p start over @p width radians. */
+void coveredArc(const PointRays& rays, const Vec3d& n, double& start, double& width);
+
+//! Share of the valid points of @p rays within @p threshold (first-order distance) of n.
+double fitShare(const PointRays& rays, const Vec3d& n, double threshold);
+
 /** @brief The normal minimising sum (d_i / |grad d_i|)^2 over the valid points of @p rays at a
     fixed r_vl [BC eq 11], solved as a weighted eigenproblem and re-weighted @p iterations times
     starting from @p normal (from unit weights when @p normal is zero). n_z >= 0 on return.
@@ -140,17 +171,38 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
                   const std::vector<int>& idx, Point2d principalPoint, double lo, double hi,
                   Vec3d& normal, int maxPoints = 256);
 
+//! What became of a line-image candidate.
+enum CandidateVerdict {
+    CANDIDATE_ACCEPTED = 0,
+    CANDIDATE_CONCENTRIC = 1,  //!< a circle about the principal point (RejectionCounts::concentric)
+    CANDIDATE_CURVED = 2,      //!< a curved contour (RejectionCounts::curved)
+};
+
 //! A line-image candidate of one chain: its inlier point indices (global, in chain order).
 struct ChainLine {
     int chain = -1;
     Vec3d normal;
     double rvl = 0;
     std::vector<int> inliers;
+    int verdict = CANDIDATE_ACCEPTED;  //!< a CandidateVerdict
 };
+
+/** True when the plane @p n is within @p tiltDegrees of perpendicular to the axis: its
+    line-image is (nearly) a circle about the principal point, which in a real image is the rim,
+    the occlusion or a ring of the mirror far more often than a line [BC eq 10 with n = z]. */
+inline bool isConcentricPlane(const Vec3d& n, double tiltDegrees) {
+    return std::abs(n[2]) >= norm(n) * std::cos(tiltDegrees * models::kPi / 180);
+}
+
+/** Moves the candidates that are not CANDIDATE_ACCEPTED out of @p lines, counting them into
+    @p counts. */
+void countRejected(std::vector<ChainLine>& lines, RejectionCounts& counts);
 
 /** @brief Stage 5: RANSAC with a minimal solver on the selected chains [BC Algorithm 1].
     Runs over chains with cv::parallel_for_; chain i's generator is seeded from
-    (params.seed, chain index), so the output does not depend on thread scheduling. */
+    (params.seed, chain index), so the output does not depend on thread scheduling. Rejected
+    candidates (concentric) are returned with their verdict; their points are taken from the
+    chain like an accepted one's. */
 void ransacUncalibrated(const EdgeChains& chains, const std::vector<int>& selected, int model,
                         Point2d principalPoint, double rvlLo, double rvlHi,
                         const LineImageDetector::Params& params, std::vector<ChainLine>& out);
@@ -160,6 +212,16 @@ void ransacUncalibrated(const EdgeChains& chains, const std::vector<int>& select
 void ransacCalibrated(const EdgeChains& chains, const std::vector<int>& chainIds,
                       const ModelEval& model, double R, Point2d principalPoint,
                       const LineImageDetector::Params& params, std::vector<ChainLine>& out);
+
+/** @brief Joins the pieces of one 3D line among the line-images of stage 5, before r_vl is
+    known (detector_join.cpp): pieces whose normals at the provisional r_vl @p R0 agree within a
+    few degrees and whose arcs continue each other (no overlap) are joined when every piece keeps
+    85 % of its points within params.thresholdPx of the union's own best line-image (its own r_vl
+    in [R0 / 1.5, 1.5 R0] and [rvlLo, rvlHi], fitLineRvl()). Greedy, longest pieces first.
+    @p lines is replaced by the groups, each with the union's r_vl and normal. */
+void joinPieces(const EdgeChains& chains, const ModelEval& model, double R0, double rvlLo,
+                double rvlHi, Point2d principalPoint, const LineImageDetector::Params& params,
+                std::vector<ChainLine>& lines);
 
 /** @brief Groups the pieces of one line-image spread over several chains (detector_merge.cpp):
     the line-images @p lines and the runs of unused chain points that one plane fits are joined

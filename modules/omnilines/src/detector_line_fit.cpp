@@ -22,6 +22,13 @@ double ModelEval::maxRadius(double R) const {
     return std::isfinite(r) && r > 0 && r < 1e12 ? r : models::kInf;
 }
 
+double ModelEval::maxFitRadius(double R) const {
+    const models::ModelParams p = params(R);
+    const double theta = std::min(kMaxFitElevation, ops->maxElevation(p) - 10 * models::kPi / 180);
+    const double r = ops->radius(theta, p);
+    return std::isfinite(r) && r > 0 && r < 1e12 ? r : models::kInf;
+}
+
 void ModelEval::alphaSlope(double r, double R, double& alpha, double& k) const {
     switch (type) {
         case MODEL_PARA:
@@ -283,9 +290,9 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
     for (size_t i = 0; i < idx.size(); i += stride) sub.push_back(idx[i]);
     double maxR = 0;
     for (int i : sub) maxR = std::max(maxR, double(std::hypot(x[i] - pp.x, y[i] - pp.y)));
-    // Every point must stay inside the domain; the domain radius scales with R for all models
-    // but hyper, whose image is unbounded.
-    const double perUnit = model.maxRadius(1.0);
+    // Every point must stay inside the fitted part of the domain (ModelEval::maxFitRadius());
+    // its radius scales with R for all models but hyper.
+    const double perUnit = model.maxFitRadius(1.0);
     if (std::isfinite(perUnit) && model.type != MODEL_HYPER)
         lo = std::max(lo, maxR / perUnit * (1 + 1e-6));
     if (!(hi > lo)) return std::max(lo, hi);
@@ -301,28 +308,69 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
         Vec3d v;
         return smallestEigen(M, v);
     };
-    const double R = std::exp(brentMinimum(cost, std::log(lo), std::log(hi), 1e-6));
+    // The weights of the scatter come from the normal: a second search with the normal of the
+    // first one's minimum, in a narrower interval, removes the bias of a poor starting normal.
+    double R = std::exp(brentMinimum(cost, std::log(lo), std::log(hi), 1e-6));
     computeRays(model, R, x, y, sub, pp, rays);
-    if (fitNormal(rays, 2, n)) normal = n;
+    if (!fitNormal(rays, 2, n)) return R;
+    const double lo2 = std::max(lo, R / 1.1), hi2 = std::min(hi, R * 1.1);
+    if (hi2 > lo2) {
+        R = std::exp(brentMinimum(cost, std::log(lo2), std::log(hi2), 1e-6));
+        computeRays(model, R, x, y, sub, pp, rays);
+        fitNormal(rays, 2, n);
+    }
+    normal = n;
     return R;
 }
 
-double extentDegrees(const PointRays& rays, const Vec3d& n) {
+void greatCircleAngles(const PointRays& rays, const Vec3d& n, std::vector<double>& angles,
+                       size_t maxRays) {
     Vec3d e1 = Vec3d(std::abs(n[2]) < 0.9 ? 0 : 1, 0, std::abs(n[2]) < 0.9 ? 1 : 0).cross(n);
     e1 /= norm(e1);
     const Vec3d e2 = n.cross(e1);
-    std::vector<double> angles;
-    const size_t stride = std::max<size_t>(1, rays.ax.size() / 512);
+    angles.clear();
+    const size_t stride = std::max<size_t>(1, rays.ax.size() / std::max<size_t>(1, maxRays));
     for (size_t i = 0; i < rays.ax.size(); i += stride) {
         if (!rays.valid[i]) continue;
         const Vec3d a(rays.ax[i], rays.ay[i], rays.az[i]);
         angles.push_back(std::atan2(a.dot(e2), a.dot(e1)));
     }
-    if (angles.size() < 2) return 0;
     std::sort(angles.begin(), angles.end());
+}
+
+void coveredArc(const PointRays& rays, const Vec3d& n, double& start, double& width) {
+    std::vector<double> a;
+    greatCircleAngles(rays, n, a);
+    start = width = 0;
+    if (a.empty()) return;
+    // The largest gap, the wrap-around one included; the arc starts after it.
+    double gap = a.front() + 2 * models::kPi - a.back();
+    start = a.front();
+    for (size_t i = 1; i < a.size(); ++i)
+        if (a[i] - a[i - 1] > gap) {
+            gap = a[i] - a[i - 1];
+            start = a[i];
+        }
+    width = 2 * models::kPi - gap;
+}
+
+double extentDegrees(const PointRays& rays, const Vec3d& n) {
+    std::vector<double> angles;
+    greatCircleAngles(rays, n, angles, 512);
+    if (angles.size() < 2) return 0;
     double gap = angles.front() + 2 * models::kPi - angles.back();
     for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
     return (2 * models::kPi - gap) * 180 / models::kPi;
+}
+
+double fitShare(const PointRays& rays, const Vec3d& n, double threshold) {
+    int in = 0, all = 0;
+    for (size_t i = 0; i < rays.ax.size(); ++i) {
+        if (!rays.valid[i]) continue;
+        ++all;
+        in += approximateDistance(rays, i, n) < threshold;
+    }
+    return all ? double(in) / all : 0;
 }
 
 uint64_t chainSeed(int seed, int index) {

@@ -32,17 +32,6 @@ void raysOf(const ModelEval& m, double R, const EdgeChains& chains, Point2d pp,
     computeRays(m, R, chains.x.data(), chains.y.data(), idx, pp, rays);
 }
 
-//! Share of the points of @p rays within @p threshold of the line-image @p n.
-double fitShare(const PointRays& rays, const Vec3d& n, double threshold) {
-    int in = 0, all = 0;
-    for (size_t i = 0; i < rays.ax.size(); ++i) {
-        if (!rays.valid[i]) continue;
-        ++all;
-        in += approximateDistance(rays, i, n) < threshold;
-    }
-    return all ? double(in) / all : 0;
-}
-
 bool similar(const Vec3d& a, const Vec3d& b) {
     return std::abs(a.dot(b)) > std::cos(kMaxNormalAngleDeg * models::kPi / 180);
 }
@@ -52,29 +41,11 @@ struct Arc {
     double centre, half;
 };
 
-/** The arc covered by the rays on the great circle of @p n (basis as in extentDegrees): the
-    complement of the largest gap between the ray angles. */
+//! The arc covered by the rays on the great circle of @p n (coveredArc()).
 Arc arcOf(const PointRays& rays, const Vec3d& n) {
-    Vec3d e1 = Vec3d(std::abs(n[2]) < 0.9 ? 0 : 1, 0, std::abs(n[2]) < 0.9 ? 1 : 0).cross(n);
-    e1 /= norm(e1);
-    const Vec3d e2 = n.cross(e1);
-    std::vector<double> a;
-    for (size_t i = 0; i < rays.ax.size(); ++i)
-        if (rays.valid[i]) {
-            const Vec3d r(rays.ax[i], rays.ay[i], rays.az[i]);
-            a.push_back(std::atan2(r.dot(e2), r.dot(e1)));
-        }
-    if (a.empty()) return Arc{0, 0};
-    std::sort(a.begin(), a.end());
-    // The largest gap, the wrap-around one included; the arc starts after it.
-    double gap = a.front() + 2 * models::kPi - a.back(), start = a.front();
-    for (size_t i = 1; i < a.size(); ++i)
-        if (a[i] - a[i - 1] > gap) {
-            gap = a[i] - a[i - 1];
-            start = a[i];
-        }
-    const double half = 0.5 * (2 * models::kPi - gap);
-    return Arc{start + half, half};
+    double start, width;
+    coveredArc(rays, n, start, width);
+    return Arc{start + 0.5 * width, 0.5 * width};
 }
 
 /** True when the arcs overlap by more than @p tolerance radians. Pieces of one line-image

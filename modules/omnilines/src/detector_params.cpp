@@ -20,7 +20,10 @@ void forEachField(P& p, F&& f) {
     f("minChainLength", p.minChainLength);
     f("maskMargin", p.maskMargin);
     f("darkThreshold", p.darkThreshold);
+    f("maskPolarity", p.maskPolarity);
+    f("findBorders", p.findBorders);
     f("rejectConcentricChains", p.rejectConcentricChains);
+    f("concentricTiltDegrees", p.concentricTiltDegrees);
     f("kappaFraction", p.kappaFraction);
     f("solver", p.solver);
     f("hyperFocal", p.hyperFocal);
@@ -104,6 +107,11 @@ void LineImageDetector::Params::validate() const {
     require(maskMargin >= 0 && maskMargin <= 100, "maskMargin", "in [0, 100]");
     require(finite(darkThreshold) && darkThreshold >= 0 && darkThreshold <= 255, "darkThreshold",
             "in [0, 255]");
+    require(maskPolarity >= MASK_POLARITY_AUTO && maskPolarity <= MASK_ZERO_IS_VALID,
+            "maskPolarity", "0 (auto), 1 (non-zero is valid) or 2 (zero is valid)");
+    require(
+        finite(concentricTiltDegrees) && concentricTiltDegrees >= 0 && concentricTiltDegrees < 90,
+        "concentricTiltDegrees", "in [0, 90)");
     require(finite(kappaFraction) && kappaFraction > 0 && kappaFraction <= 1, "kappaFraction",
             "in (0, 1]");
     require(solver == SOLVER_3PT || solver == SOLVER_2PT_FIRST || solver == SOLVER_2PT_SECOND,

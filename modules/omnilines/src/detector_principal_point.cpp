@@ -44,7 +44,6 @@ double residualWithPointGradient(const ModelEval& m, double cx, double cy, doubl
 
 namespace {
 
-const double kDomainShare = 0.985;
 const size_t kPointsPerLine = 160;
 const double kCauchyScale = 1.0;  // px, as LineImageDetector::Params::robustScalePx
 const double kCapPx = 3.0;        // a point outside the domain costs as much as e = 3 px
@@ -72,8 +71,8 @@ double pointResidual(const PPProblem& P, const double* x, size_t j, size_t i, do
     const PPLine& L = P.lines[j];
     const double R = P.R0 * std::exp(x[0]);
     const double cx = L.u[i] - (P.pp0.x + x[1]), cy = L.v[i] - (P.pp0.y + x[2]);
-    const double rMax = P.model.maxRadius(R);
-    if (std::isfinite(rMax) && std::hypot(cx, cy) > kDomainShare * rMax) return std::nan("");
+    const double rMax = P.model.maxFitRadius(R);
+    if (std::isfinite(rMax) && std::hypot(cx, cy) > rMax) return std::nan("");
     double len;
     const Vec3d n = normalOf(L, x[3 + 2 * j], x[4 + 2 * j], &len);
     Vec3d dn;
@@ -198,15 +197,15 @@ bool refinePrincipalPoint(const DetectionResult& det, double stepPx, int maxLine
     std::vector<double> x(n, 0.0), lo(n, -0.5), hi(n, 0.5);
     lo[0] = std::log(1 / 1.5);
     hi[0] = std::log(1.5);
-    // As refineJointly: every point within kDomainShare of the domain radius at the start (near
-    // the limit of orthographic or equisolid every first-order distance tends to 0).
+    // As refineJointly: every point inside the fitted part of the domain at the start (near its
+    // limit every first-order distance tends to 0).
     double maxR = 0;
     for (const PPLine& L : P.lines)
         for (size_t i = 0; i < L.u.size(); ++i)
             maxR = std::max(maxR, std::hypot(L.u[i] - P.pp0.x, L.v[i] - P.pp0.y));
-    const double perUnit = P.model.maxRadius(1.0);
+    const double perUnit = P.model.maxFitRadius(1.0);
     if (std::isfinite(perUnit) && det.model != MODEL_HYPER)
-        lo[0] = std::max(lo[0], std::log(maxR / (kDomainShare * perUnit) / P.R0));
+        lo[0] = std::max(lo[0], std::log(maxR / perUnit / P.R0));
     if (!(lo[0] < hi[0])) return false;
     x[0] = std::max(0.0, lo[0]);
     lo[1] = lo[2] = -stepPx;

@@ -309,6 +309,8 @@ class UncalibratedBody : public ParallelLoopBody {
                                   std::max(lo_, R / 1.2), std::min(hi_, R * 1.2), n, 128);
             line.normal = n;
             line.inliers = s.run;
+            if (isConcentricPlane(n, params_.concentricTiltDegrees))
+                line.verdict = CANDIDATE_CONCENTRIC;
             lines.push_back(line);
             removeRun(s);
         }
@@ -387,6 +389,8 @@ class CalibratedBody : public ParallelLoopBody {
             line.rvl = R_;
             line.normal = n;
             line.inliers = s.run;
+            if (isConcentricPlane(n, params_.concentricTiltDegrees))
+                line.verdict = CANDIDATE_CONCENTRIC;
             lines.push_back(line);
             removeRun(s);
         }
@@ -400,6 +404,23 @@ class CalibratedBody : public ParallelLoopBody {
     const LineImageDetector::Params& params_;
     std::vector<std::vector<ChainLine> >& out_;
 };
+
+}  // namespace
+
+void countRejected(std::vector<ChainLine>& lines, RejectionCounts& counts) {
+    size_t kept = 0;
+    for (size_t i = 0; i < lines.size(); ++i) {
+        const int verdict = lines[i].verdict;
+        if (verdict == CANDIDATE_CONCENTRIC) ++counts.concentric;
+        if (verdict == CANDIDATE_CURVED) ++counts.curved;
+        if (verdict != CANDIDATE_ACCEPTED) continue;
+        if (kept != i) lines[kept] = std::move(lines[i]);  // never a self-move (empties vectors)
+        ++kept;
+    }
+    lines.resize(kept);
+}
+
+namespace {
 
 void flatten(std::vector<std::vector<ChainLine> >& perChain, std::vector<ChainLine>& out) {
     out.clear();

@@ -60,8 +60,6 @@ double residualAndGradient(const ModelEval& m, double cx, double cy, double R, c
 
 namespace {
 
-//! Points must stay within this share of the domain radius during the refinement.
-const double kDomainShare = 0.985;
 //! Points per line-image in the refinement: the normal needs few, r_vl gets all lines'.
 const size_t kPointsPerLine = 48;
 
@@ -158,12 +156,11 @@ double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvl
     // Within [R0 / 1.5, 1.5 R0] and the r_vl range of the RANSAC (a prior when given).
     lo[0] = std::max(std::log(1 / 1.5), std::log(rvlLo / R0));
     hi[0] = std::min(std::log(1.5), std::log(rvlHi / R0));
-    // Keep every point well inside the model's domain (orthographic r <= R, equisolid
-    // r < sqrt2 R): near its limit the gradient of d diverges, every first-order distance
-    // tends to 0 and a smaller R would win for no reason.
-    const double perUnit = model.maxRadius(1.0);
+    // Keep every point inside the fitted part of the domain (ModelEval::maxFitRadius()): near
+    // its limit every first-order distance tends to 0 and a smaller R would win for no reason.
+    const double perUnit = model.maxFitRadius(1.0);
     if (std::isfinite(perUnit) && model.type != MODEL_HYPER)
-        lo[0] = std::max(lo[0], std::log(maxR / (kDomainShare * perUnit) / R0));
+        lo[0] = std::max(lo[0], std::log(maxR / perUnit / R0));
     if (!(lo[0] < 0) || !(hi[0] > 0)) return R0;
     if (!minimiseBoundedLbfgs(objective, &P, x, lo, hi, params.refineMaxEvaluations, 1e-10, 1e-9))
         return R0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "detector_borders.hpp"
 #include "detector_internal.hpp"
 
 namespace cv {
@@ -85,14 +86,46 @@ static void removeSurround(const Mat& gray, double t, Point2d principalPoint, Ma
     }
 }
 
-void computeValidArea(const Mat& gray, const Mat& userMask, Point2d principalPoint,
-                      const LineImageDetector::Params& params, Mat& valid) {
+/** The polarity of a user mask under MASK_POLARITY_AUTO: the valid side holds the scene, so it
+    has the denser edges (per pixel) and, failing a clear difference, the brighter pixels. True
+    when the zero pixels are the valid ones. */
+static bool maskIsInverted(const Mat& gray, const Mat& edges, const Mat& nonzero) {
+    const double n1 = countNonZero(nonzero), n0 = double(nonzero.total()) - n1;
+    if (n1 == 0) return true;
+    if (n0 == 0) return false;
+    Mat zero;
+    bitwise_not(nonzero, zero);
+    const double e1 = countNonZero(edges & nonzero) / n1, e0 = countNonZero(edges & zero) / n0;
+    if (e0 > 1.5 * e1 + 1e-4) return true;
+    if (e1 > 1.5 * e0 + 1e-4) return false;
+    return mean(gray, zero)[0] > 1.5 * mean(gray, nonzero)[0] + 1;
+}
+
+//! Clears the pixels of @p valid outside (or inside) the circle (c, radius).
+static void keepCircle(Mat& valid, Point2d c, double radius, bool inside) {
+    Mat disk(valid.size(), CV_8UC1, Scalar(inside ? 0 : 255));
+    const int shift = 4;
+    circle(disk, Point(cvRound(c.x * (1 << shift)), cvRound(c.y * (1 << shift))),
+           std::max(0, cvRound(radius * (1 << shift))), Scalar(inside ? 255 : 0), FILLED, LINE_8,
+           shift);
+    bitwise_and(valid, disk, valid);
+}
+
+void computeValidArea(const Mat& gray, const EdgeBuffers& edges, const Mat& userMask,
+                      Point2d principalPoint, const LineImageDetector::Params& params, Mat& valid,
+                      ValidArea& info) {
     CV_Assert(gray.type() == CV_8UC1);
+    info = ValidArea();
     // A square margin (a separable erosion) is at least the requested distance in every
     // direction; the half-resolution surround costs one more pixel.
     int margin = params.maskMargin;
     if (!userMask.empty()) {
         compare(userMask, 0, valid, CMP_GT);
+        bool inverted = params.maskPolarity == MASK_ZERO_IS_VALID;
+        if (params.maskPolarity == MASK_POLARITY_AUTO)
+            inverted = maskIsInverted(gray, edges.edges, valid);
+        if (inverted) bitwise_not(valid, valid);
+        info.source = inverted ? VALID_AREA_MASK_INVERTED : VALID_AREA_MASK;
     } else {
         const double t = surroundThreshold(gray, params.darkThreshold);
         if (t > 0) {
@@ -106,6 +139,24 @@ void computeValidArea(const Mat& gray, const Mat& userMask, Point2d principalPoi
             valid.create(gray.size(), CV_8UC1);
             valid.setTo(255);
         }
+        if (params.findBorders) {
+            // The outer border and the inner occlusion, each with a margin that grows with its
+            // radius: the blur, the halo and the chromatic fringe of a rim scale with it.
+            ImageBorders borders;
+            findImageBorders(edges.edges, edges.gradX, edges.gradY, principalPoint, borders);
+            if (const BorderCircle* o = borders.outerCircle()) {
+                info.outerFound = true;
+                info.outerCentre = o->centre;
+                info.outerRadius = o->radius;
+                keepCircle(valid, o->centre, o->radius - 0.5 - 0.005 * o->radius, true);
+            }
+            if (const BorderCircle* in = borders.innerCircle()) {
+                info.innerFound = true;
+                info.innerCentre = in->centre;
+                info.innerRadius = in->radius;
+                keepCircle(valid, in->centre, in->radius + 1 + 0.03 * in->radius, false);
+            }
+        }
     }
     // Edges within the margin of the border (and of the image frame) never count.
     if (margin > 0) {
@@ -113,6 +164,8 @@ void computeValidArea(const Mat& gray, const Mat& userMask, Point2d principalPoi
         erode(valid, valid, getStructuringElement(MORPH_RECT, Size(k, k)), Point(-1, -1), 1,
               BORDER_CONSTANT, Scalar(0));
     }
+    info.marginPx = margin;
+    info.validFraction = countNonZero(valid) / double(valid.total());
 }
 
 }  // namespace detection

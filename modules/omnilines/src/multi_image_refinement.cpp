@@ -23,7 +23,6 @@ using detection::ModelEval;
 using detection::residualAndGradient;
 
 //! Points must stay within this share of the domain radius (as in the detector's refinement).
-const double kDomainShare = 0.985;
 //! The principal point moves at most this share of R0 from its start.
 const double kPrincipalPointRange = 0.03;
 /** Points farther than this share of the domain radius (at R0, from the start principal point)
@@ -202,9 +201,9 @@ JointSolution refineAcrossImages(const ModelEval& model, const JointProblem& pro
     P.c2 = problem.robustScalePx * problem.robustScalePx;
     P.pp0 = problem.principalPoint;
     P.withPP = problem.refinePrincipalPoint;
-    const double perUnit = model.maxRadius(1.0);
+    const double perUnit = model.maxFitRadius(1.0);
     const bool bounded = std::isfinite(perUnit) && model.type != MODEL_HYPER;
-    const double rim = bounded ? kRimShare * kDomainShare * perUnit * P.R0 : HUGE_VAL;
+    const double rim = bounded ? kRimShare * perUnit * P.R0 : HUGE_VAL;
     double maxR = 0;
     for (const JointLine& l : problem.lines) {
         Line L;
@@ -228,7 +227,7 @@ JointSolution refineAcrossImages(const ModelEval& model, const JointProblem& pro
     }
     // Keep every point inside the model's domain (orthographic r <= R, equisolid r < sqrt2 R):
     // near its limit every first-order distance tends to 0 and a smaller R would win.
-    if (bounded) lo[0] = std::max(lo[0], std::log(maxR / (kDomainShare * perUnit) / P.R0));
+    if (bounded) lo[0] = std::max(lo[0], std::log(maxR / perUnit / P.R0));
     if (!(lo[0] < 0)) return s;
     if (!detection::minimiseBoundedLbfgs(objective, &P, x, lo, hi, problem.maxEvaluations, 1e-11,
                                          1e-10))

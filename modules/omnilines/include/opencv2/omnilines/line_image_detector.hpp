@@ -34,6 +34,55 @@ struct CV_EXPORTS_W_SIMPLE DetectedLineImage {
     CV_PROP_RW bool usedForCalibration = false;
 };
 
+//! How the valid image area was obtained (ValidArea::source).
+enum ValidAreaSource {
+    VALID_AREA_AUTOMATIC = 0,      //!< found from the image: borders and dark surround
+    VALID_AREA_MASK = 1,           //!< the given mask, non-zero = valid
+    VALID_AREA_MASK_INVERTED = 2,  //!< the given mask, zero = valid
+};
+
+//! Polarity of a user mask (LineImageDetector::Params::maskPolarity).
+enum MaskPolarity {
+    MASK_POLARITY_AUTO = 0,     //!< decided from the image: the valid side holds the scene
+    MASK_NONZERO_IS_VALID = 1,  //!< non-zero pixels are valid
+    MASK_ZERO_IS_VALID = 2,     //!< zero pixels are valid (the toolbox's .pbm masks)
+};
+
+/** @brief The valid image area of a detection: where edges may feed line-images.
+
+The outer border is the lens circle of a fisheye or the mirror rim of a catadioptric camera, the
+inner occlusion the camera's own reflection; both are circles about (nearly) the principal point,
+found from the image's edges (and given masks are used as they are). The area is the annulus
+between them (the frame where there is no outer border), without the dark surround, shrunk by
+marginPx. */
+struct CV_EXPORTS_W_SIMPLE ValidArea {
+    CV_PROP_RW int source = VALID_AREA_AUTOMATIC;  //!< a ValidAreaSource
+    CV_PROP_RW bool outerFound = false;            //!< a circular outer border was found
+    CV_PROP_RW Point2d outerCentre;                //!< its centre, pixels
+    CV_PROP_RW double outerRadius = 0;             //!< its radius, pixels
+    CV_PROP_RW bool innerFound = false;            //!< an inner occlusion was found
+    CV_PROP_RW Point2d innerCentre;                //!< its centre, pixels
+    CV_PROP_RW double innerRadius = 0;             //!< its radius, pixels
+    CV_PROP_RW double marginPx = 0;                //!< the shrink margin, pixels
+    CV_PROP_RW double validFraction = 0;           //!< share of the image's pixels that are valid
+};
+
+/** @brief Why candidates were not reported as line-images, counted by reason, in one detect().
+Each candidate is counted once, at the first test it fails. */
+struct CV_EXPORTS_W_SIMPLE RejectionCounts {
+    //! Edge chains that were circles about the principal point (rims and rings of the mirror).
+    CV_PROP_RW int concentricChains = 0;
+    //! Candidates whose plane is (nearly) perpendicular to the axis: a circle about the
+    //! principal point, in practice the rim, the occlusion or a ring [BC eq 10 with n = z].
+    CV_PROP_RW int concentric = 0;
+    //! Curved contours that only locally fit a line-image: the residual grows along the arc.
+    CV_PROP_RW int curved = 0;
+    //! Candidates with too few inliers or too small an extent on their great circle.
+    CV_PROP_RW int tooShort = 0;
+    //! Line-images whose own r_vl disagreed with the consensus: not used for r_vl.
+    CV_PROP_RW int rvlOutliers = 0;
+};
+
 /** @brief What LineImageDetector::detect() found in one image.
 
 The inputs (model, principal point, hyper focal) are repeated here so that the result describes
@@ -59,6 +108,14 @@ struct CV_EXPORTS_W_SIMPLE DetectionResult {
     CV_PROP_RW int chainCount = 0;            //!< edge chains after splitting
     CV_PROP_RW int selectedChainCount = 0;    //!< chains kept by the kappa selection
     CV_PROP_RW int calibrationLineCount = 0;  //!< line-images r_vl was estimated from
+    /** Standard deviation of rvl (pixels): the spread of the line-images' own r_vl about the
+        consensus, each weighted by the information it carries (see doc/detector.md). */
+    CV_PROP_RW double rvlSigma = 0;
+    CV_PROP_RW ValidArea validArea;       //!< the valid image area that was used
+    CV_PROP_RW RejectionCounts rejected;  //!< what was not reported, by reason
+    /** The factor from the working resolution to the image's (1 when the detection ran on the
+        image itself, 2^k on a pyramid level chosen for sharp edges). */
+    CV_PROP_RW double workingScale = 1;
 
     //! True when at least one line-image was found and rvl is valid.
     CV_WRAP bool found() const { return rvl > 0 && !lines.empty(); }
@@ -102,14 +159,23 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
         CV_PROP_RW int orientationWindow = 3;  //!< half width of the orientation low-pass filter
         CV_PROP_RW double splitAngleDegrees = 25;  //!< split a chain where its orientation turns
                                                    //!< more than this over 2 windows
-        CV_PROP_RW int minChainLength = 30;        //!< shorter chains are dropped (pixels)
+        CV_PROP_RW int minChainLength = 16;        //!< shorter chains are dropped (pixels)
         // Valid area
         CV_PROP_RW int maskMargin = 5;  //!< edges closer than this to the valid-area border go
+        //! Polarity of a given mask: a MaskPolarity (MASK_POLARITY_AUTO decides from the image).
+        CV_PROP_RW int maskPolarity = MASK_POLARITY_AUTO;
+        /** Find the outer border (lens circle, mirror rim) and the inner occlusion from the
+            image's edges and exclude them (without a mask). */
+        CV_PROP_RW bool findBorders = true;
         CV_PROP_RW double darkThreshold = 0;  //!< automatic area: grey level of the surround
                                               //!< (0: chosen from the image)
         CV_PROP_RW bool rejectConcentricChains = true;  //!< drop circles about the principal point
+        /** Candidates whose plane is within this angle (degrees) of perpendicular to the axis
+            are rejected: their image is (nearly) a circle about the principal point, the rim,
+            the occlusion or a ring of the mirror in practice. 0 keeps them. */
+        CV_PROP_RW double concentricTiltDegrees = 4;
         // Kappa selection
-        CV_PROP_RW double kappaFraction = 0.5;  //!< share of accumulated kappa kept
+        CV_PROP_RW double kappaFraction = 1.0;  //!< share of accumulated kappa kept
         // RANSAC
         CV_PROP_RW int solver = SOLVER_3PT;     //!< a MinimalSolverType
         CV_PROP_RW double hyperFocal = 0;       //!< the focal f of MODEL_HYPER (required for hyper)
