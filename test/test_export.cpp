@@ -3,6 +3,7 @@
 // Kalibr / COLMAP writers carry the numbers.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <functional>
 #include <opencv2/calib3d.hpp>
 #include <random>
 #include <sstream>
@@ -286,4 +287,130 @@ TEST_CASE("Kalibr and COLMAP files carry the exported numbers", "[export]") {
     REQUIRE(d.total() == 4);
     CHECK(d.at<double>(0, 3) == kb.D[3]);
     CHECK(static_cast<double>(rd["covered_fov_deg"]) == Approx(kb.maxElevation * 360 / CV_PI));
+}
+
+namespace {
+
+//! The calibrate result of issue 14: f_x 327.7, f_y 309.0, skew 28.4 [BA eq 5].
+ParacatadioptricIntrinsics skewedPara() {
+    const double fx = 327.7, fy = 309.0;
+    return ParacatadioptricIntrinsics(std::sqrt(fx / fy), std::sqrt(fx * fy), 28.4, 512.4, 383.1);
+}
+
+CameraModel squarePart(const ParacatadioptricIntrinsics& h) {
+    return CameraModel(MODEL_PARA, h.fc, cv::Point2d(h.cx, h.cy));
+}
+
+cv::Matx22d transformOf(const ParacatadioptricIntrinsics& h) {
+    return cv::Matx22d(h.rc, h.sk / h.fc, 0, 1 / h.rc);
+}
+
+//! Largest distance between @p project (rays in the exported frame (x, -y, z)) and [BA eq 1-2].
+double paraDiscrepancy(const ParacatadioptricIntrinsics& h, const std::vector<cv::Vec3d>& rays,
+                       const std::function<cv::Point2d(const cv::Vec3d&)>& project) {
+    double worst = 0;
+    for (const cv::Vec3d& r : rays) {
+        cv::Point2d truth;
+        REQUIRE(paracatadioptricProject(h, r, truth));
+        worst = std::max(worst, cv::norm(project(cv::Vec3d(r[0], -r[1], r[2])) - truth));
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("a skewed, non-square para calibration exports to the unified model with its skew",
+          "[export][skew]") {
+    const ParacatadioptricIntrinsics h = skewedPara();
+    const CameraModel cam = squarePart(h);
+    const double phi = 80 * CV_PI / 180;
+    const MeiModel mei = fitMeiModel(cam, phi, 0.1, EXPORT_FRAME_POSITIVE_FOCAL, transformOf(h));
+    // cv::omnidir's K holds all of H_c: exact.
+    CHECK(mei.exact);
+    CHECK(mei.xi == 1.0);
+    CHECK(cv::norm(cv::Mat(mei.K), cv::Mat(h.matrix()), cv::NORM_INF) < 1e-9);
+    CHECK(mei.K(0, 0) == Approx(327.7).epsilon(1e-12));
+    CHECK(mei.K(1, 1) == Approx(309.0).epsilon(1e-12));
+    CHECK(mei.K(0, 1) == Approx(28.4).epsilon(1e-12));
+    CHECK(mei.droppedSkew == 0);
+    CHECK(mei.maxError < 1e-9);
+    const auto rays = raysUpTo(phi, 3000, 23);
+    CHECK(paraDiscrepancy(h, rays, [&](const cv::Vec3d& r) {
+              const cv::Vec3d s = r / cv::norm(r);
+              const double x = s[0] / (s[2] + 1), y = s[1] / (s[2] + 1);
+              return cv::Point2d(mei.K(0, 0) * x + mei.K(0, 1) * y + mei.K(0, 2),
+                                 mei.K(1, 1) * y + mei.K(1, 2));
+          }) < 1e-9);
+#ifdef OMNILINES_TEST_OMNIDIR
+    // Through cv::omnidir itself.
+    std::vector<cv::Vec3d> object;
+    for (const cv::Vec3d& r : rays) object.emplace_back(r[0], -r[1], r[2]);
+    std::vector<cv::Point2d> image;
+    cv::omnidir::projectPoints(object, image, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
+                               cv::Mat(mei.K), mei.xi, cv::Mat(mei.D));
+    double worst = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        cv::Point2d truth;
+        REQUIRE(paracatadioptricProject(h, rays[i], truth));
+        worst = std::max(worst, cv::norm(image[i] - truth));
+    }
+    CHECK(worst < 1e-6);
+#endif
+
+    // A target without a skew (Kalibr): left out, measured, never exact.
+    const MeiModel noSkew =
+        fitMeiModel(cam, phi, 0.1, EXPORT_FRAME_POSITIVE_FOCAL, transformOf(h), false);
+    CHECK_FALSE(noSkew.exact);
+    CHECK(noSkew.K(0, 1) == 0);
+    CHECK(noSkew.droppedSkew == Approx(28.4).epsilon(1e-12));
+    CHECK(noSkew.K(0, 0) == Approx(327.7).epsilon(1e-12));
+    CHECK(noSkew.K(1, 1) == Approx(309.0).epsilon(1e-12));
+    // The error of a missing skew s is s |y| with |y| = tan(phi / 2) at most [BA eq 1].
+    CHECK(noSkew.maxError == Approx(28.4 * std::tan(phi / 2)).epsilon(1e-3));
+    const double seen =
+        paraDiscrepancy(h, rays, [&](const cv::Vec3d& r) { return meiProject(noSkew, r); });
+    CHECK(seen <= noSkew.maxError * (1 + 1e-6));
+    CHECK(seen >= 0.95 * noSkew.maxError);
+    CHECK_THROWS_AS(kalibrOmniCamchain(mei, kImage, "para"), cv::Exception);  // has a skew
+    const std::string camchain = kalibrOmniCamchain(noSkew, kImage, "para");
+    CHECK(camchain.find("skew 28.4 px cannot be held") != std::string::npos);
+    CHECK(camchain.find("not exact") != std::string::npos);
+}
+
+TEST_CASE("a skewed, non-square para calibration exports to cv::fisheye with alpha",
+          "[export][skew]") {
+    const ParacatadioptricIntrinsics h = skewedPara();
+    const CameraModel cam = squarePart(h);
+    const double phi = 70 * CV_PI / 180;
+    const KannalaBrandtModel kb =
+        fitKannalaBrandt(cam, phi, 0.1, EXPORT_FRAME_POSITIVE_FOCAL, transformOf(h));
+    CHECK_FALSE(kb.exact);  // Kannala-Brandt is fitted to a para camera
+    CHECK(kb.maxElevation == Approx(phi));
+    CHECK(kb.maxError <= 0.1);
+    // f_y / f_x and alpha as H_c has them.
+    CHECK(kb.K(1, 1) / kb.K(0, 0) == Approx(309.0 / 327.7).epsilon(1e-12));
+    CHECK(kb.alpha() == Approx(28.4 / 327.7).epsilon(1e-12));
+    const auto rays = raysUpTo(phi, 3000, 29);
+    std::vector<cv::Vec3d> object;
+    for (const cv::Vec3d& r : rays) object.emplace_back(r[0], -r[1], r[2]);
+    std::vector<cv::Point2d> image;
+    cv::fisheye::projectPoints(object, image, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), kb.K, kb.D,
+                               kb.alpha());
+    double worst = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        cv::Point2d truth;
+        REQUIRE(paracatadioptricProject(h, rays[i], truth));
+        worst = std::max(worst, cv::norm(image[i] - truth));
+    }
+    INFO("cv::fisheye " << worst << " px, reported " << kb.maxError);
+    CHECK(worst <= kb.maxError * 1.05 + 1e-9);
+
+    // COLMAP's OPENCV_FISHEYE has no skew: left out and measured.
+    const KannalaBrandtModel noSkew =
+        fitKannalaBrandt(cam, phi, 0.1, EXPORT_FRAME_POSITIVE_FOCAL, transformOf(h), false);
+    CHECK(noSkew.droppedSkew == Approx(kb.K(0, 1)).epsilon(1e-12));
+    CHECK(noSkew.maxError > 10 * kb.maxError);
+    CHECK_THROWS_AS(colmapCamerasTxt(kb, kImage, "para"), cv::Exception);
+    CHECK(colmapCamerasTxt(noSkew, kImage, "para").find("cannot be held") != std::string::npos);
+    CHECK_THROWS_AS(fitKannalaBrandt(cam, phi, 0.1, 0, cv::Matx22d(1, 0, 0.1, 1)), cv::Exception);
 }

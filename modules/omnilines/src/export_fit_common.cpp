@@ -1,4 +1,5 @@
-// Radial samples, minimax linear fits and the covered-range search of the model exports.
+// Radial samples, minimax linear fits, the covered-range search and the measured image error
+// of the model exports.
 #include <cmath>
 #include <limits>
 
@@ -87,6 +88,54 @@ double largestCoveredElevation(const std::function<double(double)>& fitAt, doubl
         (ok(mid) ? lo : hi) = mid;
     }
     return lo;
+}
+
+double checkPixelTransform(const Matx22d& t) {
+    for (int i = 0; i < 4; ++i)
+        if (!std::isfinite(t.val[i]))
+            CV_Error(Error::StsBadArg, "the pixel transform must be finite");
+    if (t(1, 0) != 0 || !(t(0, 0) > 0) || !(t(1, 1) > 0))
+        CV_Error(Error::StsBadArg,
+                 "the pixel transform must be upper triangular with a positive diagonal");
+    Mat w;
+    SVD::compute(Mat(t), w, SVD::NO_UV);
+    return w.at<double>(0);
+}
+
+Matx33d exportCameraMatrix(double focal, double ySign, const Point2d& pp, const Matx22d& t,
+                           bool keepSkew, double* droppedSkew) {
+    const Matx22d k = t * Matx22d(focal, 0, 0, ySign * focal);
+    *droppedSkew = keepSkew ? 0.0 : k(0, 1);
+    return Matx33d(k(0, 0), keepSkew ? k(0, 1) : 0.0, pp.x, 0, k(1, 1), pp.y, 0, 0, 1);
+}
+
+double measuredImageError(const CameraModel& camera, const Matx22d& t, bool yNegated,
+                          double maxElevation, const ExportProjection& project, double* rms) {
+    constexpr int kElevations = 240, kAzimuths = 72;
+    const Point2d pp = camera.principalPoint();
+    double worst = 0, sum2 = 0;
+    int n = 0;
+    for (int i = 1; i <= kElevations; ++i) {
+        const double phi = maxElevation * i / kElevations;
+        for (int j = 0; j < kAzimuths; ++j) {
+            const double az = 2 * CV_PI * j / kAzimuths;
+            const Vec3d ray(std::sin(phi) * std::cos(az), std::sin(phi) * std::sin(az),
+                            std::cos(phi));
+            Point2d q, exported;
+            if (!camera.rayToPixel(ray, q)) continue;  // outside the camera: nothing to match
+            const Vec2d d = t * Vec2d(q.x - pp.x, q.y - pp.y);
+            const Point2d truth(pp.x + d[0], pp.y + d[1]);
+            const Vec3d e = yNegated ? Vec3d(ray[0], -ray[1], ray[2]) : ray;
+            if (!project(e, exported)) return std::numeric_limits<double>::infinity();
+            const double err = norm(exported - truth);
+            if (!std::isfinite(err)) return std::numeric_limits<double>::infinity();
+            worst = std::max(worst, err);
+            sum2 += err * err;
+            ++n;
+        }
+    }
+    if (rms) *rms = n > 0 ? std::sqrt(sum2 / n) : 0.0;
+    return worst;
 }
 
 }  // namespace export_detail

@@ -38,6 +38,25 @@ Eigen::VectorXd leastSquaresFit(const Eigen::MatrixXd& a, const Eigen::VectorXd&
 double largestCoveredElevation(const std::function<double(double)>& fitAt, double minPhi,
                                double phiMax, double tolerance);
 
+//! Checks a pixel transform (upper triangular, positive finite diagonal); its largest stretch
+//! (the largest singular value).
+double checkPixelTransform(const Matx22d& pixelTransform);
+
+/** The K of an export whose square-pixel focal is @p focal (y scaled by @p ySign): T
+    diag(focal, ySign focal) with the principal point. Without @p keepSkew, K(0,1) is set to 0
+    and *droppedSkew receives what it was. */
+Matx33d exportCameraMatrix(double focal, double ySign, const Point2d& principalPoint,
+                           const Matx22d& pixelTransform, bool keepSkew, double* droppedSkew);
+
+//! An exported model's projection: a ray in the exported frame to its pixel (false if none).
+using ExportProjection = std::function<bool(const Vec3d&, Point2d&)>;
+
+/** Largest (and, in *rms, RMS) image distance between @p project and the camera seen through
+    @p pixelTransform, over rays of elevation (0, maxElevation]: 240 elevations x 72 azimuths.
+    @p yNegated: the exported frame is (x, -y, z). Infinity if @p project fails on a ray. */
+double measuredImageError(const CameraModel& camera, const Matx22d& pixelTransform, bool yNegated,
+                          double maxElevation, const ExportProjection& project, double* rms);
+
 }  // namespace export_detail
 }  // namespace omnilines
 }  // namespace cv

@@ -29,7 +29,7 @@ std::string frameNote(bool yNegated, double fy) {
 //! '#' comment lines shared by the text formats.
 std::string coverageComments(const std::string& what, const std::string& sourceModel,
                              double maxElevation, double maxError, double rmsError, bool exact,
-                             bool yNegated, double fy) {
+                             bool yNegated, double fy, double droppedSkew) {
     std::string s;
     s += "# " + what + " exported by omnicalib (cv::omnilines) from a " + sourceModel +
          " calibration\n";
@@ -38,8 +38,11 @@ std::string coverageComments(const std::string& what, const std::string& sourceM
     if (exact)
         s += "# the model is exact for this camera\n";
     else
-        s += "# fitted: largest error " + number(maxError) + " px, RMS " + number(rmsError) +
-             " px over that field of view\n";
+        s += "# not exact: largest error " + number(maxError) + " px, RMS " + number(rmsError) +
+             " px over that field of view (measured)\n";
+    if (droppedSkew != 0)
+        s += "# the camera's skew " + number(droppedSkew) +
+             " px cannot be held by this format: left out (it is in the error above)\n";
     s += "# camera frame: " + frameNote(yNegated, fy) + "\n";
     return s;
 }
@@ -59,6 +62,12 @@ void checkSize(Size imageSize) {
         CV_Error(Error::StsBadArg, "the image size must be positive");
 }
 
+void checkNoSkew(const Matx33d& k, const char* format) {
+    if (k(0, 1) != 0)
+        CV_Error_(Error::StsBadArg,
+                  ("%s has no skew: fit the model with keepSkew = false", format));
+}
+
 }  // namespace
 
 void writeOpenCVOmnidir(FileStorage& fs, const MeiModel& model, Size imageSize,
@@ -76,6 +85,7 @@ void writeOpenCVFisheye(FileStorage& fs, const KannalaBrandtModel& model, Size i
                         const std::string& sourceModel) {
     checkSize(imageSize);
     fs << "camera_matrix" << Mat(model.K);
+    fs << "alpha" << model.alpha();
     fs << "distortion_coefficients" << Mat(Matx14d(model.D[0], model.D[1], model.D[2], model.D[3]));
     fs << "image_width" << imageSize.width << "image_height" << imageSize.height;
     writeCoverage(fs, sourceModel, model.maxElevation, model.maxError, model.rmsError, model.exact,
@@ -86,9 +96,10 @@ std::string kalibrOmniCamchain(const MeiModel& model, Size imageSize,
                                const std::string& sourceModel) {
     checkSize(imageSize);
     const Matx33d& k = model.K;
-    std::string s =
-        coverageComments("Kalibr camchain (omni-radtan)", sourceModel, model.maxElevation,
-                         model.maxError, model.rmsError, model.exact, model.yNegated, k(1, 1));
+    checkNoSkew(k, "Kalibr's omni model");
+    std::string s = coverageComments("Kalibr camchain (omni-radtan)", sourceModel,
+                                     model.maxElevation, model.maxError, model.rmsError,
+                                     model.exact, model.yNegated, k(1, 1), model.droppedSkew);
     s += "cam0:\n";
     s += "  camera_model: omni\n";
     s += "  intrinsics: [" + number(model.xi) + ", " + number(k(0, 0)) + ", " + number(k(1, 1)) +
@@ -107,9 +118,10 @@ std::string kalibrEquidistantCamchain(const KannalaBrandtModel& model, Size imag
                                       const std::string& sourceModel) {
     checkSize(imageSize);
     const Matx33d& k = model.K;
-    std::string s =
-        coverageComments("Kalibr camchain (pinhole-equi)", sourceModel, model.maxElevation,
-                         model.maxError, model.rmsError, model.exact, model.yNegated, k(1, 1));
+    checkNoSkew(k, "Kalibr's pinhole model");
+    std::string s = coverageComments("Kalibr camchain (pinhole-equi)", sourceModel,
+                                     model.maxElevation, model.maxError, model.rmsError,
+                                     model.exact, model.yNegated, k(1, 1), model.droppedSkew);
     s += "cam0:\n";
     s += "  camera_model: pinhole\n";
     s += "  intrinsics: [" + number(k(0, 0)) + ", " + number(k(1, 1)) + ", " + number(k(0, 2)) +
@@ -129,11 +141,13 @@ std::string colmapCamerasTxt(const KannalaBrandtModel& model, Size imageSize,
     checkSize(imageSize);
     if (cameraId < 1) CV_Error(Error::StsBadArg, "COLMAP camera ids start at 1");
     const Matx33d& k = model.K;
+    checkNoSkew(k, "COLMAP's OPENCV_FISHEYE");
     std::string s = "# Camera list with one line of data per camera:\n";
     s += "#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n";
     s += "# Number of cameras: 1\n";
     s += coverageComments("COLMAP OPENCV_FISHEYE camera", sourceModel, model.maxElevation,
-                          model.maxError, model.rmsError, model.exact, model.yNegated, k(1, 1));
+                          model.maxError, model.rmsError, model.exact, model.yNegated, k(1, 1),
+                          model.droppedSkew);
     s += "# cx, cy are in COLMAP's pixel convention (top-left pixel centre at 0.5, 0.5)\n";
     s += std::to_string(cameraId) + " OPENCV_FISHEYE " + std::to_string(imageSize.width) + " " +
          std::to_string(imageSize.height) + " " + number(k(0, 0)) + " " + number(k(1, 1)) + " " +

@@ -77,11 +77,26 @@ KbFit fitKb(const CameraModel& camera, double phi) {
     return fit;
 }
 
+/** cv::fisheye's projection of a ray (exported frame): theta = atan(|(x/z, y/z)|), theta_d =
+    theta (1 + k1 theta^2 + ... + k4 theta^8), then (fx (x_d + alpha y_d) + cx, fy y_d + cy). */
+bool kannalaBrandtProject(const KannalaBrandtModel& m, const Vec3d& ray, Point2d& pixel) {
+    if (!(ray[2] > 0)) return false;
+    const double a = ray[0] / ray[2], b = ray[1] / ray[2], r = std::hypot(a, b);
+    const double t = std::atan(r), t2 = t * t;
+    const double td = t * (1 + t2 * (m.D[0] + t2 * (m.D[1] + t2 * (m.D[2] + t2 * m.D[3]))));
+    const double s = r > 1e-12 ? td / r : 1.0;
+    const double xd = s * a, yd = s * b;
+    pixel = Point2d(m.K(0, 0) * xd + m.K(0, 1) * yd + m.K(0, 2), m.K(1, 1) * yd + m.K(1, 2));
+    return true;
+}
+
 }  // namespace
 
 KannalaBrandtModel fitKannalaBrandt(const CameraModel& camera, double maxElevation,
-                                    double tolerancePixels, int frame) {
+                                    double tolerancePixels, int frame,
+                                    const Matx22d& pixelTransform, bool keepSkew) {
     export_detail::checkExportArguments(maxElevation, tolerancePixels, frame);
+    const double stretch = export_detail::checkPixelTransform(pixelTransform);
     const double phiCap =
         std::min({maxElevation, kannalaBrandtMaxElevation(), camera.maxElevation() * (1 - 1e-9)});
     KannalaBrandtModel m;
@@ -90,27 +105,31 @@ KannalaBrandtModel fitKannalaBrandt(const CameraModel& camera, double maxElevati
     const Point2d pp = camera.principalPoint();
     if (camera.type() == MODEL_EQUIANGULAR) {
         // r = f phi with f = 2 r_vl / pi: theta_d = theta, all k zero.
-        const double f = 2 * camera.rvl() / CV_PI;
-        m.K = Matx33d(f, 0, pp.x, 0, ySign * f, pp.y, 0, 0, 1);
+        m.K = export_detail::exportCameraMatrix(2 * camera.rvl() / CV_PI, ySign, pp, pixelTransform,
+                                                keepSkew, &m.droppedSkew);
         m.maxElevation = phiCap;
-        m.exact = true;
-        return m;
+    } else {
+        // The radial fit in square pixels, within the tolerance once stretched by T.
+        const double covered = export_detail::largestCoveredElevation(
+            [&](double phi) { return fitKb(camera, phi).maxError; }, CV_PI / 180, phiCap,
+            tolerancePixels / stretch);
+        if (covered <= 0)
+            CV_Error_(Error::StsError,
+                      ("the Kannala-Brandt model cannot follow the %s camera within %g px even "
+                       "over 1 degree",
+                       camera.name().c_str(), tolerancePixels));
+        const KbFit fit = fitKb(camera, covered);
+        const double f = fit.a(0);
+        m.K = export_detail::exportCameraMatrix(f, ySign, pp, pixelTransform, keepSkew,
+                                                &m.droppedSkew);
+        m.D = Vec4d(fit.a(1) / f, fit.a(2) / f, fit.a(3) / f, fit.a(4) / f);
+        m.maxElevation = covered;
     }
-    const double covered = export_detail::largestCoveredElevation(
-        [&](double phi) { return fitKb(camera, phi).maxError; }, CV_PI / 180, phiCap,
-        tolerancePixels);
-    if (covered <= 0)
-        CV_Error_(Error::StsError,
-                  ("the Kannala-Brandt model cannot follow the %s camera within %g px even over 1 "
-                   "degree",
-                   camera.name().c_str(), tolerancePixels));
-    const KbFit fit = fitKb(camera, covered);
-    const double f = fit.a(0);
-    m.K = Matx33d(f, 0, pp.x, 0, ySign * f, pp.y, 0, 0, 1);
-    m.D = Vec4d(fit.a(1) / f, fit.a(2) / f, fit.a(3) / f, fit.a(4) / f);
-    m.maxElevation = covered;
-    m.maxError = fit.maxError;
-    m.rmsError = fit.rmsError;
+    m.maxError = export_detail::measuredImageError(
+        camera, pixelTransform, m.yNegated, m.maxElevation,
+        [&](const Vec3d& ray, Point2d& pixel) { return kannalaBrandtProject(m, ray, pixel); },
+        &m.rmsError);
+    m.exact = camera.type() == MODEL_EQUIANGULAR && m.droppedSkew == 0;
     return m;
 }
 

@@ -152,11 +152,24 @@ bool exactMei(const CameraModel& camera, double* xi, double* gamma) {
     }
 }
 
+//! cv::omnidir's projection of a ray (exported frame) with the model's xi, K and k1, k2.
+bool meiProject(const MeiModel& m, const Vec3d& ray, Point2d& pixel) {
+    const double len = norm(ray);
+    const double den = ray[2] / len + m.xi;
+    if (!(len > 0) || !(den > 0)) return false;
+    const double x = ray[0] / len / den, y = ray[1] / len / den, r2 = x * x + y * y;
+    const double d = 1 + m.D[0] * r2 + m.D[1] * r2 * r2;
+    pixel =
+        Point2d(m.K(0, 0) * x * d + m.K(0, 1) * y * d + m.K(0, 2), m.K(1, 1) * y * d + m.K(1, 2));
+    return true;
+}
+
 }  // namespace
 
 MeiModel fitMeiModel(const CameraModel& camera, double maxElevation, double tolerancePixels,
-                     int frame) {
+                     int frame, const Matx22d& pixelTransform, bool keepSkew) {
     export_detail::checkExportArguments(maxElevation, tolerancePixels, frame);
+    const double stretch = export_detail::checkPixelTransform(pixelTransform);
     const double phiCap = std::min(maxElevation, camera.maxElevation() * (1 - 1e-9));
     MeiModel m;
     m.yNegated = export_detail::yNegated(camera, frame);
@@ -165,26 +178,31 @@ MeiModel fitMeiModel(const CameraModel& camera, double maxElevation, double tole
     double xi = 0, gamma = 0;
     if (exactMei(camera, &xi, &gamma)) {
         m.xi = xi;
-        m.K = Matx33d(gamma, 0, pp.x, 0, ySign * gamma, pp.y, 0, 0, 1);
+        m.K = export_detail::exportCameraMatrix(gamma, ySign, pp, pixelTransform, keepSkew,
+                                                &m.droppedSkew);
         m.maxElevation = phiCap;
-        m.exact = true;
-        return m;
+    } else {
+        // The radial fit in square pixels, within the tolerance once stretched by T.
+        const double tolerance = tolerancePixels / stretch;
+        const double covered = export_detail::largestCoveredElevation(
+            [&](double phi) { return fitMei(camera, phi).maxError; }, CV_PI / 180, phiCap,
+            tolerance);
+        if (covered <= 0)
+            CV_Error_(Error::StsError, ("the unified model cannot follow the %s camera within %g "
+                                        "px even over 1 degree",
+                                        camera.name().c_str(), tolerancePixels));
+        const MeiFit fit = fitMei(camera, covered);
+        const double g = fit.c(0);
+        m.xi = fit.xi;
+        m.K = export_detail::exportCameraMatrix(g, ySign, pp, pixelTransform, keepSkew,
+                                                &m.droppedSkew);
+        m.D = Vec4d(fit.c(1) / g, fit.c(2) / g, 0, 0);
+        m.maxElevation = covered;
     }
-    const double covered = export_detail::largestCoveredElevation(
-        [&](double phi) { return fitMei(camera, phi).maxError; }, CV_PI / 180, phiCap,
-        tolerancePixels);
-    if (covered <= 0)
-        CV_Error_(Error::StsError,
-                  ("the unified model cannot follow the %s camera within %g px even over 1 degree",
-                   camera.name().c_str(), tolerancePixels));
-    const MeiFit fit = fitMei(camera, covered);
-    const double g = fit.c(0);
-    m.xi = fit.xi;
-    m.K = Matx33d(g, 0, pp.x, 0, ySign * g, pp.y, 0, 0, 1);
-    m.D = Vec4d(fit.c(1) / g, fit.c(2) / g, 0, 0);
-    m.maxElevation = covered;
-    m.maxError = fit.maxError;
-    m.rmsError = fit.rmsError;
+    m.maxError = export_detail::measuredImageError(
+        camera, pixelTransform, m.yNegated, m.maxElevation,
+        [&](const Vec3d& ray, Point2d& pixel) { return meiProject(m, ray, pixel); }, &m.rmsError);
+    m.exact = exactMei(camera, &xi, &gamma) && m.droppedSkew == 0;
     return m;
 }
 
