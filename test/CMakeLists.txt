@@ -3,15 +3,20 @@
 include(Catch)
 
 file(GLOB omnilines_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# Two self-contained pieces of the CLI are unit-tested directly: the portable FileStorage text
+# (storage_document.cpp) and the progress printer (progress.cpp).
 add_executable(omnilines_tests test_main.cpp test_support.cpp cli_runner.cpp
-               ${omnilines_test_sources})
+               storage_crosscheck.cpp ${omnilines_test_sources}
+               ${PROJECT_SOURCE_DIR}/apps/omnicalib/storage_document.cpp
+               ${PROJECT_SOURCE_DIR}/apps/omnicalib/progress.cpp)
 target_link_libraries(omnilines_tests PRIVATE omnilines::omnilines Catch2::Catch2 Eigen3::Eigen
                       ${OpenCV_LIBS} omnilines_build_flags)
 target_include_directories(omnilines_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/omnilines/src
-                           ${CMAKE_CURRENT_SOURCE_DIR})
+                           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/omnicalib)
 target_compile_definitions(omnilines_tests PRIVATE
   OMNILINES_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real"
-  OMNILINES_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  OMNILINES_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  OMNILINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET omnicalib)
   add_dependencies(omnilines_tests omnicalib)
   target_compile_definitions(omnilines_tests PRIVATE OMNICALIB_PATH="$<TARGET_FILE:omnicalib>")

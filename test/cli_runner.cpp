@@ -5,12 +5,14 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <stdlib.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -25,6 +27,8 @@ int CliResult::errLines() const {
 }
 
 std::string omnicalibPath() {
+    // Another build of omnicalib (an older commit, to see a test fail before its fix).
+    if (const char* other = std::getenv("OMNICALIB_UNDER_TEST")) return other;
 #ifdef OMNICALIB_PATH
     return OMNICALIB_PATH;
 #else
@@ -33,11 +37,31 @@ std::string omnicalibPath() {
 }
 
 CliResult runOmnicalib(const std::vector<std::string>& args, int timeoutSeconds) {
-    CliResult result;
     const std::string exe = omnicalibPath();
     if (exe.empty()) throw std::runtime_error("this build has no omnicalib binary");
+    RunOptions options;
+    options.timeoutSeconds = timeoutSeconds;
+    return runProgram(exe, args, options);
+}
+
+CliResult runProgram(const std::string& exe, const std::vector<std::string>& args,
+                     const RunOptions& options) {
+    CliResult result;
     int outPipe[2], errPipe[2];
-    if (pipe(outPipe) != 0 || pipe(errPipe) != 0) throw std::runtime_error("pipe failed");
+    if (pipe(outPipe) != 0) throw std::runtime_error("pipe failed");
+    int errSlave = -1;
+    if (options.stderrTerminal) {
+        // stderr on a pseudo-terminal: the master end is read like a pipe.
+        const int master = posix_openpt(O_RDWR | O_NOCTTY);
+        if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0)
+            throw std::runtime_error("no pseudo-terminal");
+        errSlave = open(ptsname(master), O_RDWR | O_NOCTTY);
+        if (errSlave < 0) throw std::runtime_error("cannot open the pseudo-terminal");
+        errPipe[0] = master;
+        errPipe[1] = errSlave;
+    } else if (pipe(errPipe) != 0) {
+        throw std::runtime_error("pipe failed");
+    }
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
@@ -47,6 +71,8 @@ CliResult runOmnicalib(const std::vector<std::string>& args, int timeoutSeconds)
         close(errPipe[0]);
         const int devnull = open("/dev/null", O_RDONLY);
         if (devnull >= 0) dup2(devnull, STDIN_FILENO);
+        if (!options.workingDir.empty() && chdir(options.workingDir.c_str()) != 0) _exit(126);
+        for (const std::string& e : options.environment) putenv(const_cast<char*>(e.c_str()));
         std::vector<char*> argv;
         argv.push_back(const_cast<char*>(exe.c_str()));
         for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -56,7 +82,8 @@ CliResult runOmnicalib(const std::vector<std::string>& args, int timeoutSeconds)
     }
     close(outPipe[1]);
     close(errPipe[1]);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeoutSeconds);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::seconds(options.timeoutSeconds);
     pollfd fds[2] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}};
     int open = 2;
     bool killed = false;
@@ -73,6 +100,7 @@ CliResult runOmnicalib(const std::vector<std::string>& args, int timeoutSeconds)
         if (poll(fds, 2, static_cast<int>(std::min<long long>(left, 1000))) < 0) break;
         for (int i = 0; i < 2; ++i) {
             if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+            // A pseudo-terminal whose last writer closed reads as an error (EIO): the end.
             const ssize_t n = read(fds[i].fd, buf, sizeof buf);
             if (n <= 0) {
                 close(fds[i].fd);
@@ -133,6 +161,17 @@ std::vector<std::string> listDir(const std::string& dir) {
 void writeFile(const std::string& path, const std::string& bytes) {
     std::ofstream f(path, std::ios::binary);
     f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::string readFile(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+size_t countOf(const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
 }
 
 }  // namespace omnilines_test

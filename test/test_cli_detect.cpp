@@ -1,5 +1,6 @@
 // CLI: omnicalib detect on a rendered image: the result file, the overlay, exit codes and
-// one-line messages, and that a failed run leaves no output file (not even an older one).
+// one-line messages, and that a failed run writes no output file (and leaves an older one as it
+// was: test_cli_failed_runs.cpp).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -180,8 +181,7 @@ TEST_CASE("omnicalib detect: bad input exits 2 with one line and leaves no file"
     CHECK(!cv::imread(img).empty());
 }
 
-TEST_CASE("omnicalib detect: no line-image exits 1 and removes an older result",
-          "[cli][detector]") {
+TEST_CASE("omnicalib detect: no line-image exits 1 and keeps an older result", "[cli][detector]") {
     if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
     const std::string dir = omnilines_test::scratchDir("cli_detect_none");
     REQUIRE(cv::imwrite(dir + "/flat.png", cv::Mat(kSize, CV_8UC1, cv::Scalar(120))));
@@ -192,7 +192,7 @@ TEST_CASE("omnicalib detect: no line-image exits 1 and removes an older result",
     CHECK(r.exitCode == 1);
     CHECK(r.errLines() == 1);
     CHECK(r.err.find("no line-image") != std::string::npos);
-    CHECK_FALSE(pathExists(dir + "/out.yaml"));
-    CHECK_FALSE(pathExists(dir + "/ov.png"));
-    CHECK(listDir(dir) == std::vector<std::string>{"flat.png"});
+    CHECK(readText(dir + "/out.yaml") == "stale\n");
+    CHECK(readText(dir + "/ov.png") == "stale\n");
+    CHECK(listDir(dir).size() == 3u);  // no temporary left
 }

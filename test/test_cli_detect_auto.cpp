@@ -52,6 +52,7 @@ TEST_CASE("omnicalib detect estimates the principal point without --principal-po
     const cv::Point2d pp = pointOf(fs["principal_point"]);
     INFO("estimated " << pp);
     CHECK(cv::norm(pp - kTruePoint) < 2.0);  // measured 0.13 px
+    CHECK(r.out.find(") estimated (sd ") != std::string::npos);
     CHECK(static_cast<double>(fs["r_vl"]) == Approx(250).epsilon(0.01));
     // The rendered field of view ends inside the frame: its rim circle is the start.
     CHECK(static_cast<std::string>(fs["principal_point_start_name"]) == "valid_area_circle");
@@ -80,6 +81,8 @@ TEST_CASE("omnicalib detect estimates the principal point without --principal-po
         CHECK(static_cast<std::string>(fw["principal_point_status"]) == "ill_conditioned");
         CHECK_FALSE(static_cast<std::string>(fw["principal_point_note"]).empty());
         CHECK(pointOf(fw["principal_point"]) == pointOf(fw["principal_point_start"]));
+        // The summary line says so too (issue 14, item 5).
+        CHECK(w.out.find("ill-conditioned") != std::string::npos);
     } else {
         CHECK(w.exitCode == 1);  // nothing found at all is "could not be done"
     }

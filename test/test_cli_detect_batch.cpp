@@ -149,8 +149,7 @@ TEST_CASE("omnicalib detect batch: bad input exits 2 with one line and writes no
     }
 }
 
-TEST_CASE("omnicalib detect batch without any result exits 1 and keeps the summary",
-          "[cli][batch]") {
+TEST_CASE("omnicalib detect batch without any result exits 1 and writes nothing", "[cli][batch]") {
     if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
     const std::string dir = omnilines_test::scratchDir("cli_batch_none");
     omnilines_test::writeFile(dir + "/a.txt", "text\n");
@@ -159,11 +158,10 @@ TEST_CASE("omnicalib detect batch without any result exits 1 and keeps the summa
         {"detect", dir + "/a.txt", dir + "/b.png", "--model", "para", "-o", dir + "/out"});
     CHECK(r.exitCode == 1);
     CHECK(r.errLines() == 1);
-    const auto rows = readCsv(dir + "/out/summary.csv");
-    REQUIRE(rows.size() == 3);
-    CHECK(rows[1][3] == "unreadable");
-    CHECK(rows[2][3] == "unreadable");
-    CHECK(listDir(dir + "/out").size() == 1);
+    // The statuses are in the one-line message; a failed run writes no file (and creates no
+    // output folder).
+    CHECK(r.err.find("unreadable 2") != std::string::npos);
+    CHECK_FALSE(pathExists(dir + "/out"));
 }
 
 TEST_CASE("omnicalib detect batch with --model auto records the choice per image", "[cli][batch]") {

@@ -64,10 +64,11 @@ TEST_CASE("omnicalib video: one row per frame, bad frames are rows, later frames
     REQUIRE(r.exitCode == 0);
     const auto rows = readCsv(csv);
     REQUIRE(rows.size() == 9u);
-    CHECK(rows[0] == std::vector<std::string>{"frame", "r_vl", "lines", "status"});
+    CHECK(rows[0] == std::vector<std::string>{"frame", "r_vl", "lines", "status", "u0", "v0",
+                                              "principal_point_status"});
     for (size_t i = 1; i < rows.size(); ++i) {
         INFO("frame " << i - 1);
-        REQUIRE(rows[i].size() == 4u);
+        REQUIRE(rows[i].size() == 7u);
         CHECK(rows[i][0] == std::to_string(i - 1));
         const std::string status = rows[i][3];
         if (i - 1 == 2) {

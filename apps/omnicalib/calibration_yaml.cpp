@@ -12,9 +12,12 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "para_calibration_file.hpp"
 #include "yaml_guard.hpp"
 
 namespace omnicalib {
+
+const char* const kUnknownImageSize = "unknown";
 
 namespace {
 
@@ -133,8 +136,14 @@ CalibrationFile readCalibrationYaml(const std::string& path) {
         }
         if (type < 0)
             r.fail("model", "is '" + name + "', not a camera model (valid: " + valid + ")");
-        const cv::Point2d size = r.pair("image_size", kMaxSide, true);
-        out.imageSize = cv::Size(static_cast<int>(size.x), static_cast<int>(size.y));
+        const cv::FileNode sizeNode = r.require("image_size");
+        if (sizeNode.isString() && sizeNode.string() != kUnknownImageSize)
+            r.fail("image_size",
+                   std::string("must be [width, height] or \"") + kUnknownImageSize + "\"");
+        if (!sizeNode.isString()) {
+            const cv::Point2d size = r.pair("image_size", kMaxSide, true);
+            out.imageSize = cv::Size(static_cast<int>(size.x), static_cast<int>(size.y));
+        }
         const cv::Point2d pp = r.pair("principal_point", kMaxSide, false);
         using cv::omnilines::CameraModel;
         if (type == cv::omnilines::MODEL_PERSPECTIVE) {
@@ -145,6 +154,16 @@ CalibrationFile readCalibrationYaml(const std::string& path) {
                                  ? r.number("hyper_focal", 1, kMaxParameter)
                                  : 0.0;
             out.camera = CameraModel(type, rvl, pp, f);
+        }
+        cv::omnilines::ParacatadioptricIntrinsics h;
+        if (type == cv::omnilines::MODEL_PARA && readParaIntrinsics(root, path, h)) {
+            // The full H_c of calibrate: its square-pixel part must be the camera above.
+            const double tol = 1e-6 * std::max(1.0, h.fc);
+            if (std::abs(out.camera.rvl() - h.fc) > tol)
+                r.fail("r_vl", "disagrees with f_c of H_c");
+            if (std::abs(pp.x - h.cx) > tol || std::abs(pp.y - h.cy) > tol)
+                r.fail("principal_point", "disagrees with (c_x, c_y) of H_c");
+            out.pixelTransform = paraPixelTransform(h);
         }
     } catch (const cv::Exception& e) {
         badInput("calibration '" + path + "' is invalid: " + e.err);

@@ -53,12 +53,32 @@ double requireRange(double value, double lo, double hi, const std::string& what)
     return value;
 }
 
-int parseModel(const std::string& name) {
-    try {
-        return cv::omnilines::cameraModelFromName(name);
-    } catch (const cv::Exception& e) {
-        badInput(e.err);
+std::string modelNameList(int set) {
+    std::string names;
+    for (const std::string& m : cv::omnilines::cameraModelNames()) {
+        if (set != MODELS_ALL && m == "perspective") continue;
+        names += (names.empty() ? "" : ", ") + m;
     }
+    if (set == MODELS_WITH_RVL_OR_AUTO) names += ", auto";
+    return names;
+}
+
+int parseModel(const std::string& name, int set) {
+    const std::string valid = " (valid: " + modelNameList(set) + "; equidistant is equiangular)";
+    if (name == "auto") {
+        if (set == MODELS_WITH_RVL_OR_AUTO) return kAutoModel;
+        badInput("--model auto is not available for this command" + valid);
+    }
+    // cv::fisheye, Kalibr (pinhole-equi) and COLMAP call r = f theta "equidistant".
+    if (name == "equidistant") return cv::omnilines::MODEL_EQUIANGULAR;
+    for (const std::string& m : cv::omnilines::cameraModelNames()) {
+        if (m != name) continue;
+        const int type = cv::omnilines::cameraModelFromName(m);
+        if (set != MODELS_ALL && type == cv::omnilines::MODEL_PERSPECTIVE)
+            badInput("--model perspective has no r_vl to estimate" + valid);
+        return type;
+    }
+    badInput("unknown camera model '" + name + "'" + valid);
 }
 
 cv::Mat readImageFile(const std::string& path, int flags) {
@@ -85,6 +105,12 @@ cv::Mat readGrayImage(const std::string& path) {
     return readImageFile(path, cv::IMREAD_GRAYSCALE);
 }
 
+std::string folderPath(const std::string& path) {
+    std::string p = path;
+    while (p.size() > 1 && p.back() == '/') p.pop_back();
+    return p;
+}
+
 std::string temporaryPathFor(const std::string& path) {
     // Keep the extension last so that cv::imwrite picks the right encoder.
     const size_t slash = path.find_last_of('/');
@@ -95,7 +121,9 @@ std::string temporaryPathFor(const std::string& path) {
     return path + suffix;
 }
 
-void requireWritable(const std::string& path) {
+void requireWritable(const std::string& given) {
+    // "results/" names the folder results: its parent is the folder that must exist.
+    const std::string path = folderPath(given);
     const size_t slash = path.find_last_of('/');
     const std::string dir =
         slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
@@ -108,72 +136,12 @@ void requireWritable(const std::string& path) {
         badInput("cannot write '" + path + "': it is a directory");
 }
 
-void writeAtomically(const std::string& path,
-                     const std::function<void(const std::string&)>& writer) {
-    requireWritable(path);
-    const std::string tmp = temporaryPathFor(path);
-    try {
-        writer(tmp);
-    } catch (...) {
-        std::remove(tmp.c_str());
-        throw;
-    }
-    struct stat st;
-    if (stat(tmp.c_str(), &st) != 0 || st.st_size == 0) {
-        std::remove(tmp.c_str());
-        couldNotDo("could not write '" + path + "'");
-    }
-    commitTemporary(tmp, path);
-}
-
 void commitTemporary(const std::string& tmpPath, const std::string& path) {
     if (std::rename(tmpPath.c_str(), path.c_str()) != 0) {
         const std::string why = std::strerror(errno);
         std::remove(tmpPath.c_str());
         couldNotDo("could not write '" + path + "': " + why);
     }
-}
-
-void writeImageAtomically(const std::string& path, const cv::Mat& image) {
-    writeAtomically(path, [&](const std::string& tmp) {
-        bool ok = false;
-        try {
-            ok = cv::imwrite(tmp, image);
-        } catch (const cv::Exception&) {
-            ok = false;
-        }
-        if (!ok)
-            badInput("cannot write image '" + path + "' (unknown image extension or write error)");
-    });
-}
-
-Progress::Progress(const std::string& label, long total)
-    : label_(label),
-      total_(total),
-      enabled_(isatty(STDERR_FILENO) != 0),
-      start_(static_cast<double>(cv::getTickCount()) / cv::getTickFrequency()),
-      lastPrint_(-1) {}
-
-void Progress::update(long done) {
-    if (!enabled_) return;
-    const double now = static_cast<double>(cv::getTickCount()) / cv::getTickFrequency();
-    if (done < total_ && now - lastPrint_ < 0.1) return;
-    lastPrint_ = now;
-    const double elapsed = now - start_;
-    const double rate = elapsed > 0 ? done / elapsed : 0;
-    const double left = rate > 0 && total_ > 0 ? (total_ - done) / rate : 0;
-    const int width = 30;
-    const int filled = total_ > 0 ? static_cast<int>(width * done / total_) : 0;
-    std::fprintf(stderr, "\r%s [%s%s] %ld/%ld  %.1f/s  %.0fs left ", label_.c_str(),
-                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
-                 total_, rate, left);
-    std::fflush(stderr);
-}
-
-void Progress::finish() {
-    if (!enabled_) return;
-    update(total_);
-    std::fprintf(stderr, "\n");
 }
 
 }  // namespace omnicalib

@@ -1,9 +1,8 @@
-// Shared pieces of the omnicalib subcommands: exit codes, errors, option parsing and atomic
-// output files.
+// Shared pieces of the omnicalib subcommands: exit codes, errors, option parsing, model names
+// and output paths.
 #ifndef OMNICALIB_CLI_COMMON_HPP
 #define OMNICALIB_CLI_COMMON_HPP
 
-#include <functional>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>
@@ -40,8 +39,22 @@ cv::Point2d parsePoint(const std::string& text, const std::string& what);
 cv::Size parseSize(const std::string& text, const std::string& what);
 //! Checks that @p value is finite and inside [lo, hi]; throws CliError naming @p what.
 double requireRange(double value, double lo, double hi, const std::string& what);
-//! The model id of a command-line model name, or CliError listing the valid names.
-int parseModel(const std::string& name);
+
+//! The model id omnicalib detect uses for --model auto (not a CameraModelType).
+const int kAutoModel = -1;
+//! Which model names a command takes.
+enum ModelNames {
+    MODELS_ALL = 0,               //!< every camera model (simulate, models)
+    MODELS_WITH_RVL = 1,          //!< every model but perspective (calibrate-images, video)
+    MODELS_WITH_RVL_OR_AUTO = 2,  //!< those and auto (detect)
+};
+//! The names of @p set as a help text or an error lists them ("para, hyper, ...").
+std::string modelNameList(int set);
+/** @brief The model id of a command-line model name of @p set: a CameraModelType, or kAutoModel
+    for auto. `equidistant` (the name cv::fisheye, Kalibr and COLMAP use for r = f theta) is
+    equiangular. CliError(EXIT_BAD_INPUT) listing the names of @p set otherwise. */
+int parseModel(const std::string& name, int set = MODELS_ALL);
+
 /** @brief Reads an image with cv::imread @p flags; CliError(EXIT_BAD_INPUT) naming the file when
     it is missing, a directory, empty, not a decodable image, or smaller than 8x8 pixels. */
 cv::Mat readImageFile(const std::string& path, int flags);
@@ -49,34 +62,15 @@ cv::Mat readImageFile(const std::string& path, int flags);
 //! file on failure.
 cv::Mat readGrayImage(const std::string& path);
 
-/** @brief Writes a file atomically: @p writer writes to a temporary path next to @p path, which
-    is renamed over @p path only when the writer succeeded. A failing writer leaves nothing. */
-void writeAtomically(const std::string& path,
-                     const std::function<void(const std::string& tmpPath)>& writer);
-//! Same for a PNG/JPEG/... image written with cv::imwrite.
-void writeImageAtomically(const std::string& path, const cv::Mat& image);
-/** @brief A temporary path next to @p path for a file written over a long time (a video, a CSV
-    written row by row); publish it with commitTemporary() or delete it on failure. */
+//! A folder path without its trailing slashes ("results/" -> "results"; "/" stays "/").
+std::string folderPath(const std::string& path);
+/** @brief A temporary path next to @p path (same folder, same extension, the process id in the
+    name); see also OutputFiles (output_files.hpp), which every command writes its outputs with. */
 std::string temporaryPathFor(const std::string& path);
 //! Renames @p tmpPath over @p path; CliError(EXIT_FAILED) if that fails (the temporary is removed).
 void commitTemporary(const std::string& tmpPath, const std::string& path);
 //! Checks before a long job that @p path can be written (its folder exists and is writable).
 void requireWritable(const std::string& path);
-
-//! Progress printer: a one-line bar on stderr when stderr is a terminal, silent otherwise.
-class Progress {
-  public:
-    Progress(const std::string& label, long total);
-    void update(long done);
-    void finish();
-
-  private:
-    std::string label_;
-    long total_;
-    bool enabled_;
-    double start_;
-    double lastPrint_;
-};
 
 }  // namespace omnicalib
 

@@ -1,10 +1,13 @@
 // omnicalib calibrate: paracatadioptric calibration from the points of >= 3 line-images
 // [BA §3]: joint conic fit under [BA eq 12-14], then the construction of [BA Table 1].
 #include <cmath>
+#include <cstdio>
 #include <opencv2/omnilines/paracatadioptric_calibrator.hpp>
 
+#include "calibration_yaml.hpp"
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "output_files.hpp"
 #include "points_csv.hpp"
 
 namespace omnicalib {
@@ -49,6 +52,18 @@ void requireFittableLines(const PointsCsv& csv, const std::string& path) {
     }
 }
 
+//! Checks that every point lies on an image of @p size (pixel centres 0 .. w - 1, 0 .. h - 1).
+void requirePointsInside(const PointsCsv& csv, cv::Size size, const std::string& path) {
+    for (size_t k = 0; k < csv.lines.size(); ++k)
+        for (const cv::Point2d& q : csv.lines[k])
+            if (!(q.x >= -0.5 && q.y >= -0.5 && q.x <= size.width - 0.5 &&
+                  q.y <= size.height - 0.5))
+                badInput(
+                    cv::format("%s: the point (%g, %g) of line %lld lies outside the "
+                               "--image-size %dx%d",
+                               path.c_str(), q.x, q.y, csv.ids[k], size.width, size.height));
+}
+
 void run(const CalibrateOptions& o) {
     // r_c^2 of a real camera is near 1; far outside [1e-4, 1e4] the conic fits cannot succeed.
     if (o.aspectGiven && !(o.aspectRatio >= 1e-4 && o.aspectRatio <= 1e4))
@@ -58,6 +73,7 @@ void run(const CalibrateOptions& o) {
     if (!o.imageSize.empty()) size = parseSize(o.imageSize, "--image-size");
     requireWritable(o.output);
     const PointsCsv csv = readPointsCsv(o.points);
+    if (size.area() > 0) requirePointsInside(csv, size, o.points);
     if (csv.lines.size() < 3)
         badInput(o.points + ": " + std::to_string(csv.lines.size()) +
                  " line(s); calibrate needs at least 3 line-images");
@@ -71,19 +87,9 @@ void run(const CalibrateOptions& o) {
     if (status != PARA_CALIB_OK)
         couldNotDo("calibration from '" + o.points +
                    "' failed: " + paracatadioptricCalibrationStatusMessage(status));
-    if (size.area() == 0) {
-        double mu = 0, mv = 0;
-        for (const auto& l : csv.lines)
-            for (const cv::Point2d& q : l) {
-                mu = std::max(mu, q.x);
-                mv = std::max(mv, q.y);
-            }
-        size = cv::Size(static_cast<int>(std::ceil(mu)) + 1, static_cast<int>(std::ceil(mv)) + 1);
-    }
     const ParacatadioptricIntrinsics& in = res.intrinsics;
-    writeAtomically(o.output, [&](const std::string& tmp) {
-        cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
-        if (!fs.isOpened()) couldNotDo("could not write '" + o.output + "'");
+    OutputFiles outputs;
+    outputs.writeStorage(o.output, [&](cv::FileStorage& fs) {
         fs << "model"
            << "para";
         fs << "r_c" << in.rc << "f_c" << in.fc << "s_k" << in.sk << "c_x" << in.cx << "c_y"
@@ -92,7 +98,10 @@ void run(const CalibrateOptions& o) {
         fs << "H_c" << cv::Mat(in.matrix());
         fs << "principal_point" << std::vector<double>{in.cx, in.cy};
         fs << "r_vl" << in.fc;
-        fs << "image_size" << std::vector<int>{size.width, size.height};
+        if (size.area() > 0)
+            fs << "image_size" << std::vector<int>{size.width, size.height};
+        else
+            fs << "image_size" << kUnknownImageSize;
         fs << "method"
            << (p.zeroSkew && p.aspectRatio > 0 ? "closed-form (BA eq. 19-20)"
                                                : "general (BA eq. 17)");
@@ -110,8 +119,18 @@ void run(const CalibrateOptions& o) {
                << std::vector<double>(w.val, w.val + 6) << "}";
         }
         fs << "]";
-        fs.release();
     });
+    outputs.commit();
+    if (size.area() == 0)
+        std::fprintf(stderr,
+                     "omnicalib: note: the image size is unknown (give --image-size WxH): '%s' "
+                     "records it as unknown, and rectify and export ask for it\n",
+                     o.output.c_str());
+    std::printf(
+        "%s: f_c %.2f px, r_c %.4f, s_k %.2f px, centre (%.1f, %.1f) from %zu line-images, rms "
+        "%.3f px%s\n",
+        o.output.c_str(), in.fc, in.rc, in.sk, in.cx, in.cy, csv.lines.size(), res.rmsDistance,
+        res.converged ? "" : " (not converged)");
 }
 
 void setup(CLI::App& app) {
@@ -136,7 +155,9 @@ void setup(CLI::App& app) {
                     "r_c fixed")
         ->each([o](const std::string&) { o->aspectGiven = true; });
     sub->add_option("--image-size", o->imageSize,
-                    "WxH written as image_size (default: the bounding box of the points)");
+                    "WxH of the images the points come from, written as image_size (rectify "
+                    "checks it, export writes it); without it image_size is written as "
+                    "\"unknown\" and export asks for it");
     sub->footer(
         "Without options all five parameters are estimated (Levenberg-Marquardt on BA eq. 17 "
         "from AMS fits and from the skewless closed form). Exit codes: 0 success, 1 the "

@@ -7,11 +7,15 @@
 #include <cstdio>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/omnilines/multi_image_calibration.hpp>
+#include <opencv2/omnilines/principal_point.hpp>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "detect_batch.hpp"
+#include "detect_choices.hpp"
 #include "detection_yaml.hpp"
+#include "output_files.hpp"
+#include "progress.hpp"
 
 namespace omnicalib {
 namespace {
@@ -52,6 +56,7 @@ bool endsWithOneOf(const std::string& path, std::initializer_list<const char*> e
     reads a calibration takes it; lines: the used images' line-images in image order) plus the
     keys of doc/file-formats.md "Joint calibration". */
 void writeCalibration(cv::FileStorage& fs, const MultiImageCalibration& c,
+                      const PrincipalPointEstimate& pointChoice,
                       const std::vector<DetectionResult>& detections,
                       const std::vector<InputEntry>& entries, int seed) {
     DetectionResult joint;
@@ -83,6 +88,7 @@ void writeCalibration(cv::FileStorage& fs, const MultiImageCalibration& c,
     fs << "r_vl_sigma" << std::max(c.rvlSigmaSpread, c.rvlSigmaCurvature);
     fs << "r_vl_sigma_spread" << c.rvlSigmaSpread;
     fs << "r_vl_sigma_curvature" << c.rvlSigmaCurvature;
+    writePrincipalPointChoice(fs, pointChoice);
     fs << "principal_point_refined" << static_cast<int>(c.principalPointRefined);
     fs << "principal_point_sigma"
        << "[:" << c.principalPointSigma.x << c.principalPointSigma.y << "]";
@@ -112,20 +118,45 @@ void writeCalibration(cv::FileStorage& fs, const MultiImageCalibration& c,
     fs << "]";
 }
 
+/** The start of the joint refinement without --principal-point: estimatePrincipalPoint() in
+    the first image (input order) where it finds line-images. */
+PrincipalPointEstimate estimateStart(const std::vector<cv::Mat>& images,
+                                     const std::vector<InputEntry>& entries, int model,
+                                     const LineImageDetector::Params& dp, const cv::Mat& mask,
+                                     std::string& fromImage) {
+    const cv::Ptr<LineImageDetector> detector = LineImageDetector::create(dp);
+    PrincipalPointEstimate first;
+    for (const InputEntry& e : entries) {
+        if (e.slot < 0) continue;
+        DetectionResult result;
+        PrincipalPointEstimate estimate;
+        estimatePrincipalPoint(detector, images[e.slot], model, result, estimate, mask);
+        if (fromImage.empty()) {
+            first = estimate;
+            fromImage = e.path;
+        }
+        if (result.found()) {
+            fromImage = e.path;
+            return estimate;
+        }
+    }
+    return first;  // no image has line-images: the calibration fails below
+}
+
 void run(const CalibrateImagesOptions& o) {
     if (!endsWithOneOf(o.output, {"yaml", "yml", "json", "xml"}))
         badInput("-o '" + o.output + "' must end in .yaml, .yml, .json or .xml");
     requireWritable(o.output);
-    if (!o.perImage.empty()) {
+    const std::string perImage = folderPath(o.perImage);
+    if (!perImage.empty()) {
         struct stat st;
-        if (stat(o.perImage.c_str(), &st) == 0) {
+        if (stat(perImage.c_str(), &st) == 0) {
             if (!S_ISDIR(st.st_mode)) badInput("--per-image '" + o.perImage + "' is not a folder");
         } else {
-            requireWritable(o.perImage);
+            requireWritable(perImage);
         }
     }
-    const int model = parseModel(o.model);
-    if (model == MODEL_PERSPECTIVE) badInput("--model perspective has no r_vl to calibrate");
+    const int model = parseModel(o.model, MODELS_WITH_RVL);
     // The bound of omnicalib models: a focal beyond 1e7 px is a parabolic mirror (use para).
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
@@ -142,7 +173,12 @@ void run(const CalibrateImagesOptions& o) {
     if (paths.size() < 2)
         badInput("calibrate-images needs at least 2 images (" + std::to_string(paths.size()) +
                  " given); use detect for one");
-    if (!o.perImage.empty()) requireDistinctResultNames(paths);
+    if (!perImage.empty()) {
+        requireDistinctResultNames(paths);
+        struct stat st;
+        if (stat(perImage.c_str(), &st) == 0)
+            for (const std::string& p : paths) requireWritable(perImage + "/" + resultName(p));
+    }
     std::vector<InputEntry> entries;
     std::vector<cv::Mat> images;
     for (const std::string& p : paths) {
@@ -158,16 +194,17 @@ void run(const CalibrateImagesOptions& o) {
     }
     if (images.empty())
         badInput("none of the " + std::to_string(paths.size()) + " inputs is a readable image");
-    const cv::Size size = images.front().size();
-    cv::Point2d pp((size.width - 1) / 2.0, (size.height - 1) / 2.0);
-    if (!o.principalPoint.empty()) pp = parsePoint(o.principalPoint, "--principal-point");
-    for (const InputEntry& e : entries) {
-        if (e.slot < 0) continue;
-        const cv::Mat& im = images[e.slot];
-        if (pp.x < 0 || pp.y < 0 || pp.x > im.cols - 1 || pp.y > im.rows - 1)
-            badInput("the principal point (" + std::to_string(pp.x) + ", " + std::to_string(pp.y) +
-                     ") lies outside '" + e.path + "' (" + std::to_string(im.cols) + "x" +
-                     std::to_string(im.rows) + ")");
+    cv::Point2d pp;
+    if (!o.principalPoint.empty()) {
+        pp = parsePoint(o.principalPoint, "--principal-point");
+        for (const InputEntry& e : entries) {
+            if (e.slot < 0) continue;
+            const cv::Mat& im = images[e.slot];
+            if (pp.x < 0 || pp.y < 0 || pp.x > im.cols - 1 || pp.y > im.rows - 1)
+                badInput("the principal point (" + std::to_string(pp.x) + ", " +
+                         std::to_string(pp.y) + ") lies outside '" + e.path + "' (" +
+                         std::to_string(im.cols) + "x" + std::to_string(im.rows) + ")");
+        }
     }
     cv::Mat mask;
     if (!o.mask.empty()) {
@@ -185,16 +222,51 @@ void run(const CalibrateImagesOptions& o) {
     if (model == MODEL_HYPER) dp.hyperFocal = o.hyperFocal;
     if (o.threads > 0) cv::setNumThreads(o.threads);
 
+    // The principal point: given, or estimated (as by detect) in the first image with
+    // line-images, then refined jointly over all images.
+    PrincipalPointEstimate choice;
+    std::string startImage;
+    if (o.principalPoint.empty()) {
+        choice = estimateStart(images, entries, model, dp, mask, startImage);
+        choice.start = choice.principalPoint;
+        choice.startName = "estimate in " + startImage + " (" + choice.startName + ")";
+        pp = choice.principalPoint;
+    } else {
+        choice.principalPoint = choice.start = pp;
+        choice.status = PRINCIPAL_POINT_GIVEN;
+    }
+
     MultiImageCalibration calib;
     std::vector<DetectionResult> detections;
-    Progress progress("calibrate-images", static_cast<long>(2 * images.size()));
-    try {
-        calibrateFromImages(images, model, pp, dp, calib, mp, &detections, mask,
-                            [&](int done, int) { progress.update(done); });
-    } catch (const cv::Exception& e) {
-        couldNotDo("calibration failed: " + e.err);
+    const auto calibrate = [&](const MultiImageCalibrationParams& params) {
+        Progress progress("calibrate-images", static_cast<long>(2 * images.size()));
+        try {
+            calibrateFromImages(images, model, pp, dp, calib, params, &detections, mask,
+                                [&](int done, int) { progress.update(done); });
+        } catch (const cv::Exception& e) {
+            couldNotDo("calibration failed: " + e.err);
+        }
+        progress.finish();
+    };
+    calibrate(mp);
+    if (calib.found() && mp.refinePrincipalPoint) {
+        // As detect: a point the line-images do not fix is not used; the start is kept.
+        const double sd = std::max(calib.principalPointSigma.x, calib.principalPointSigma.y);
+        const double limit = PrincipalPointParams().maxStandardDeviationPx;
+        choice.standardDeviationPx = sd;
+        if (std::isfinite(sd) && sd <= limit) {
+            choice.status = PRINCIPAL_POINT_ESTIMATED;
+            choice.reason.clear();
+            choice.principalPoint = calib.principalPoint;
+        } else {
+            choice.status = PRINCIPAL_POINT_ILL_CONDITIONED;
+            choice.reason = cv::format(
+                "the joint refinement's standard deviation %.3g px exceeds %.3g px", sd, limit);
+            MultiImageCalibrationParams fixed = mp;
+            fixed.refinePrincipalPoint = false;
+            calibrate(fixed);
+        }
     }
-    progress.finish();
     if (!calib.found()) {
         std::string why;
         for (const InputEntry& e : entries)
@@ -203,43 +275,31 @@ void run(const CalibrateImagesOptions& o) {
                    " images (first reason: " + why + ")");
     }
 
-    // The calibration first; the per-image files after it, all removed if one fails.
-    writeAtomically(o.output, [&](const std::string& tmp) {
-        cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
-        if (!fs.isOpened()) couldNotDo("cannot write '" + o.output + "'");
-        writeCalibration(fs, calib, detections, entries, o.seed);
+    // Every output is published together, only now that the calibration succeeded.
+    OutputFiles outputs;
+    outputs.writeStorage(o.output, [&](cv::FileStorage& fs) {
+        writeCalibration(fs, calib, choice, detections, entries, o.seed);
     });
-    std::vector<std::string> written;
-    try {
-        struct stat st;
-        if (!o.perImage.empty() && stat(o.perImage.c_str(), &st) != 0 &&
-            ::mkdir(o.perImage.c_str(), 0777) != 0)
-            couldNotDo("could not create folder '" + o.perImage + "'");
+    if (!perImage.empty()) {
+        outputs.createFolder(perImage);
         for (const InputEntry& e : entries) {
-            if (o.perImage.empty() || e.slot < 0 || !detections[e.slot].found()) continue;
+            if (e.slot < 0 || !detections[e.slot].found()) continue;
             DetectionProvenance prov;
             prov.image = e.path;
             prov.seed = o.seed;
             prov.solver = "3pt";
-            const std::string path = o.perImage + "/" + resultName(e.path);
-            writeAtomically(path, [&](const std::string& t) {
-                cv::FileStorage fs(t, cv::FileStorage::WRITE);
-                if (!fs.isOpened()) couldNotDo("cannot write '" + t + "'");
+            outputs.writeStorage(perImage + "/" + resultName(e.path), [&](cv::FileStorage& fs) {
                 writeDetection(fs, detections[e.slot], prov);
+                writePrincipalPointChoice(fs, choice);
             });
-            written.push_back(path);
         }
-    } catch (...) {
-        for (const std::string& w : written) std::remove(w.c_str());
-        std::remove(o.output.c_str());
-        throw;
     }
+    outputs.commit();
     std::printf(
-        "%s: r_vl %.2f px +- %.2f (spread) / %.2f (curvature), principal point (%.1f, %.1f)%s, "
-        "%d of %zu images used\n",
+        "%s: r_vl %.2f px +- %.2f (spread) / %.2f (curvature), principal point %s, %d of %zu "
+        "images used\n",
         o.output.c_str(), calib.rvl, calib.rvlSigmaSpread, calib.rvlSigmaCurvature,
-        calib.principalPoint.x, calib.principalPoint.y,
-        calib.principalPointRefined ? " refined" : " given", calib.usedImages, entries.size());
+        principalPointSummary(choice).c_str(), calib.usedImages, entries.size());
 }
 
 void setup(CLI::App& app) {
@@ -250,12 +310,14 @@ void setup(CLI::App& app) {
         "line-images in every image, one joint robust refinement, disagreeing images rejected");
     sub->add_option("IMAGE", o->inputs, "two or more images of one camera, or folders of them")
         ->required();
-    sub->add_option("--model", o->model,
-                    "camera model: para, hyper, equiangular, stereographic, orthographic, "
-                    "equisolid")
+    sub->add_option(
+           "--model", o->model,
+           "camera model: " + modelNameList(MODELS_WITH_RVL) + " (equidistant is equiangular)")
         ->required();
     sub->add_option("--principal-point", o->principalPoint,
-                    "U,V in pixels, kept fixed (default: refined jointly from the image centre)");
+                    "U,V in pixels, kept fixed (default: estimated as by detect in the first "
+                    "image with line-images, then refined jointly over all images; "
+                    "principal_point_status tells whether it is well determined)");
     sub->add_option("--mask", o->mask, "valid image area for every image, non-zero = valid");
     CLI::Option* hyperFocal = sub->add_option(
         "--hyper-focal", o->hyperFocal, "the focal f of [BC Table 2], required for --model hyper");
@@ -277,7 +339,8 @@ void setup(CLI::App& app) {
     sub->footer(
         "Example: omnicalib calibrate-images shots/ --model equisolid -o calib.yaml\n"
         "Exit codes: 0 calibrated, 1 no calibration (no image with line-images), 2 bad input. "
-        "Outputs are written atomically; nothing is written on failure.");
+        "Outputs are published together when the run succeeds; a run that fails leaves every "
+        "existing file as it was.");
     sub->callback([o, hyperFocal]() {
         o->hyperFocalGiven = hyperFocal->count() > 0;
         run(*o);

@@ -11,6 +11,7 @@
 #include "detect_batch.hpp"
 #include "detect_choices.hpp"
 #include "detection_yaml.hpp"
+#include "output_files.hpp"
 #include "yaml_guard.hpp"
 
 namespace omnicalib {
@@ -82,8 +83,8 @@ cv::Mat readMask(const DetectOptions& o, cv::Size imageSize) {
     return mask;
 }
 
-void run(const DetectOptions& o, bool& outputsChecked) {
-    // Output paths first: they are checked before any work, and removed on any later failure.
+void run(const DetectOptions& o) {
+    // Output paths first: they are checked before any work.
     if (!hasExtension(o.output, {"yaml", "yml", "json", "xml"}))
         badInput("-o '" + o.output + "' must end in .yaml, .yml, .json or .xml");
     if (o.output == o.image || o.output == o.mask) badInput("-o would overwrite an input file");
@@ -95,13 +96,8 @@ void run(const DetectOptions& o, bool& outputsChecked) {
             badInput("--overlay would overwrite another file of this command");
         requireWritable(o.overlay);
     }
-    outputsChecked = true;
 
-    const int model = o.model == "auto" ? kAutoModel : parseModel(o.model);
-    if (model == MODEL_PERSPECTIVE)
-        badInput(
-            "--model perspective has no r_vl to detect; use para, hyper, equiangular, "
-            "stereographic, orthographic or equisolid");
+    const int model = parseModel(o.model, MODELS_WITH_RVL_OR_AUTO);
     // The bound of omnicalib models: a focal beyond 1e7 px is a parabolic mirror (use para).
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
@@ -139,59 +135,23 @@ void run(const DetectOptions& o, bool& outputsChecked) {
     prov.solver = o.solver;
     prov.seed = o.seed;
     prov.inlierPoints = o.inlierPoints;
-    // Both files go to temporaries first and are published together.
-    const std::string tmpYaml = temporaryPathFor(o.output);
-    const std::string tmpOverlay = o.overlay.empty() ? "" : temporaryPathFor(o.overlay);
-    try {
-        {
-            cv::FileStorage fs(tmpYaml, cv::FileStorage::WRITE);
-            if (!fs.isOpened()) couldNotDo("could not write '" + o.output + "'");
-            writeDetection(fs, result, prov);
-            writeDetectionChoices(fs, choices);
-        }
-        if (!tmpOverlay.empty()) {
-            cv::Mat canvas = image.clone();
-            drawDetection(canvas, result, std::max(2, image.cols / 512));
-            bool ok = false;
-            try {
-                ok = cv::imwrite(tmpOverlay, canvas);
-            } catch (const cv::Exception&) {
-                ok = false;
-            }
-            if (!ok) couldNotDo("could not write '" + o.overlay + "'");
-        }
-    } catch (...) {
-        std::remove(tmpYaml.c_str());
-        if (!tmpOverlay.empty()) std::remove(tmpOverlay.c_str());
-        throw;
+    // Both files are published together, and only now that the detection succeeded.
+    OutputFiles outputs;
+    outputs.writeStorage(o.output, [&](cv::FileStorage& fs) {
+        writeDetection(fs, result, prov);
+        writeDetectionChoices(fs, choices);
+    });
+    if (!o.overlay.empty()) {
+        cv::Mat canvas = image.clone();
+        drawDetection(canvas, result, std::max(2, image.cols / 512));
+        outputs.writeImage(o.overlay, canvas);
     }
-    if (!tmpOverlay.empty()) commitTemporary(tmpOverlay, o.overlay);
-    try {
-        commitTemporary(tmpYaml, o.output);
-    } catch (...) {
-        if (!o.overlay.empty()) std::remove(o.overlay.c_str());
-        throw;
-    }
+    outputs.commit();
     const CameraModel camera = result.camera();
     std::printf(
-        "%s: %zu line-images, r_vl %.2f px (%s, own parameter %.2f px), principal point "
-        "(%.1f, %.1f)\n",
+        "%s: %zu line-images, r_vl %.2f px (%s, own parameter %.2f px), principal point %s\n",
         o.output.c_str(), result.lines.size(), result.rvl, camera.name().c_str(),
-        result.nativeParameter, result.principalPoint.x, result.principalPoint.y);
-}
-
-//! Runs the command; on failure removes what an earlier run left at the output paths.
-void runCleanly(const DetectOptions& o) {
-    bool outputsChecked = false;
-    try {
-        run(o, outputsChecked);
-    } catch (...) {
-        if (outputsChecked) {
-            std::remove(o.output.c_str());
-            if (!o.overlay.empty()) std::remove(o.overlay.c_str());
-        }
-        throw;
-    }
+        result.nativeParameter, principalPointSummary(choices.principalPoint).c_str());
 }
 
 //! Several images or a folder: one result per image in the folder -o (detect_batch.hpp).
@@ -233,9 +193,10 @@ void setup(CLI::App& app) {
         "batch: I/N, process only the sorted inputs k with k mod N = I (0 <= I < N), for job "
         "arrays; the summary is then summary-I-of-N.csv");
     sub->add_option("--model", o->model,
-                    "camera model: para, hyper, equiangular, stereographic, orthographic, "
-                    "equisolid, or auto (chosen by a penalised residual among para/stereographic, "
-                    "equiangular, orthographic, equisolid, and hyper only with --hyper-focal)")
+                    "camera model: " + modelNameList(MODELS_WITH_RVL_OR_AUTO) +
+                        " (equidistant is equiangular; auto: chosen by a penalised residual among "
+                        "para/stereographic, equiangular, orthographic, equisolid, and hyper only "
+                        "with --hyper-focal)")
         ->required();
     sub->add_option("--principal-point", o->principalPoint,
                     "U,V in pixels (default: estimated from the line-images, started from the "
@@ -273,13 +234,13 @@ void setup(CLI::App& app) {
     sub->footer(
         "Example: omnicalib detect fisheye.png --model equiangular -o lines.yaml --overlay "
         "lines.png\nExit codes: 0 found, 1 no line-image found (or a file could not be "
-        "written), 2 bad input. On failure neither output exists afterwards (an older file at "
-        "those paths is removed); on success both are replaced atomically.");
+        "written), 2 bad input. A run that fails leaves every existing file as it was; one that "
+        "succeeds replaces both outputs atomically.");
     sub->callback([o, hyperFocal, jobs, shard]() {
         o->hyperFocalGiven = hyperFocal->count() > 0;
         if (isDetectBatch(o->images, jobs->count() > 0, shard->count() > 0)) return runBatch(*o);
         o->image = o->images.front();
-        runCleanly(*o);
+        run(*o);
     });
 }
 

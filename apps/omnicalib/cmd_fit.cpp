@@ -1,10 +1,12 @@
 // omnicalib fit: the conic of one line-image, by CATPARB or DLE given a paracatadioptric
 // calibration [BA §4, §5.4], or by a standard fitter (LMS, AMS, FF, GRAD, ORTHO) [BA §2.2].
 #include <cmath>
+#include <cstdio>
 #include <opencv2/omnilines/catparb_fitter.hpp>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "output_files.hpp"
 #include "para_calibration_file.hpp"
 #include "points_csv.hpp"
 
@@ -83,17 +85,18 @@ void run(const FitOptions& o) {
         sum2 += std::isfinite(d) ? d * d : std::pow(conic.sampsonDistance(q), 2);
     }
     const cv::Vec6d w = conic.coefficients();
-    writeAtomically(o.output, [&](const std::string& tmp) {
-        cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
-        if (!fs.isOpened()) couldNotDo("could not write '" + o.output + "'");
+    OutputFiles outputs;
+    outputs.writeStorage(o.output, [&](cv::FileStorage& fs) {
         fs << "method" << o.method;
         fs << "line" << static_cast<int>(csv.ids[k]) << "points" << static_cast<int>(pts.size());
         fs << "conic" << std::vector<double>(w.val, w.val + 6);
         if (para) fs << "normal" << std::vector<double>{normal[0], normal[1], normal[2]};
         fs << "converged" << static_cast<int>(status == CONIC_FIT_OK);
         fs << "rms_distance" << std::sqrt(sum2 / pts.size());
-        fs.release();
     });
+    outputs.commit();
+    std::printf("%s: line %lld, %zu points, %s, rms distance %.3f px\n", o.output.c_str(),
+                csv.ids[k], pts.size(), o.method.c_str(), std::sqrt(sum2 / pts.size()));
 }
 
 void setup(CLI::App& app) {

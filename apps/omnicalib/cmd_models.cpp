@@ -48,7 +48,9 @@ void run(const ModelsOptions& o) {
         std::printf(
             "\nEvery model but perspective is parameterised by r_vl, the radius in pixels of the\n"
             "image of the vanishing line (the rays at 90 degrees from the axis).\n"
-            "Convert with: omnicalib models --model NAME --rvl R  (or --native F)\n");
+            "Convert with: omnicalib models --model NAME --rvl R  (or --native F)\n"
+            "equidistant (the name of cv::fisheye, Kalibr and COLMAP for r = f phi) is "
+            "equiangular.\n");
         return;
     }
     const int type = parseModel(o.model);

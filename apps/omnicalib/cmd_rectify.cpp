@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines.hpp>
 
 #include "calibration_yaml.hpp"
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "output_files.hpp"
 
 namespace omnicalib {
 namespace {
@@ -47,6 +49,23 @@ cv::Size defaultSize(int view, cv::Size input) {
     }
 }
 
+/** Moves the maps' square-pixel coordinates q of the camera to the pixels of a calibration with
+    non-square pixels: pp + T (q - pp). Pixels without a ray (map value -1) stay without. */
+void applyPixelTransform(const CalibrationFile& calib, cv::Mat& mapX, cv::Mat& mapY) {
+    const cv::Point2d pp = calib.camera.principalPoint();
+    const cv::Matx22d& t = calib.pixelTransform;
+    for (int r = 0; r < mapX.rows; ++r) {
+        float* mx = mapX.ptr<float>(r);
+        float* my = mapY.ptr<float>(r);
+        for (int c = 0; c < mapX.cols; ++c) {
+            if (mx[c] == -1.f && my[c] == -1.f) continue;
+            const double dx = mx[c] - pp.x, dy = my[c] - pp.y;
+            mx[c] = static_cast<float>(pp.x + t(0, 0) * dx + t(0, 1) * dy);
+            my[c] = static_cast<float>(pp.y + t(1, 1) * dy);
+        }
+    }
+}
+
 void run(const RectifyOptions& o) {
     using namespace cv::omnilines;
     int view = 0, frame = 0;
@@ -75,7 +94,12 @@ void run(const RectifyOptions& o) {
     requireRange(o.pitch, -180, 180, "--pitch");
     const CalibrationFile calib = readCalibrationYaml(o.calibration);
     const cv::Mat image = readImageFile(o.image, cv::IMREAD_UNCHANGED);  // keeps colour and depth
-    if (image.size() != calib.imageSize)
+    if (calib.imageSize.area() == 0)
+        std::fprintf(stderr,
+                     "omnicalib: note: '%s' does not record the size of its images; '%s' "
+                     "(%dx%d) is taken to be of that camera\n",
+                     o.calibration.c_str(), o.image.c_str(), image.cols, image.rows);
+    else if (image.size() != calib.imageSize)
         badInput("'" + o.image + "' is " + std::to_string(image.cols) + "x" +
                  std::to_string(image.rows) + " but the calibration is for " +
                  std::to_string(calib.imageSize.width) + "x" +
@@ -85,9 +109,13 @@ void run(const RectifyOptions& o) {
     requireWritable(o.output);
     const RectifiedView geometry(view, size, fov, o.yaw, o.pitch,
                                  RectifiedView::referenceRotation(calib.camera, frame));
-    cv::Mat rectified;
-    rectifyImage(image, calib.camera, geometry, rectified, interpolation);
-    writeImageAtomically(o.output, rectified);
+    cv::Mat mapX, mapY, rectified;
+    computeRectificationMaps(calib.camera, geometry, mapX, mapY);
+    if (calib.hasPixelTransform()) applyPixelTransform(calib, mapX, mapY);
+    cv::remap(image, rectified, mapX, mapY, interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    OutputFiles outputs;
+    outputs.writeImage(o.output, rectified);
+    outputs.commit();
     std::printf("output: %s\nview: %s\nsize: [%d, %d]\nfov_deg: %.6g\nfocal_px: %.9g\n",
                 o.output.c_str(), rectificationViewName(view).c_str(), size.width, size.height, fov,
                 geometry.focal());
@@ -103,8 +131,9 @@ void setup(CLI::App& app) {
         "rectify", "Draw a perspective, cylindrical or equirectangular view of a calibrated image");
     sub->add_option("IMAGE", o->image, "the omnidirectional image")->required();
     sub->add_option("--calibration", o->calibration,
-                    "calibration YAML (model, image_size, principal_point, r_vl, hyper_focal), "
-                    "as omnicalib detect or calibrate write it")
+                    "calibration YAML (model, image_size, principal_point, r_vl, hyper_focal; "
+                    "the H_c of a para calibration with its aspect ratio and skew), as "
+                    "omnicalib detect or calibrate write it")
         ->required();
     sub->add_option("--view", o->view,
                     "perspective (a pinhole: straight lines stay straight), cylindrical (a "

@@ -2,17 +2,19 @@
 #include "cmd_simulate_camera.hpp"
 
 #include <cmath>
+#include <fstream>
 
 #include "cli_common.hpp"
+#include "storage_document.hpp"
 
 namespace omnicalib {
 
 using namespace cv::omnilines;
 
 void addSimCameraOptions(CLI::App* sub, SimCameraOptions& o) {
-    std::string names;
-    for (const std::string& n : cameraModelNames()) names += (names.empty() ? "" : ", ") + n;
-    sub->add_option("--model", o.model, "camera model: " + names)->required();
+    sub->add_option("--model", o.model,
+                    "camera model: " + modelNameList(MODELS_ALL) + " (equidistant is equiangular)")
+        ->required();
     o.rvl = 0;
     o.rvlOption = sub->add_option(
         "--rvl", o.rvl,
@@ -140,14 +142,12 @@ void requireTruthExtension(const std::string& path, const std::string& what) {
 }
 
 void writeStorage(const std::string& tmpPath, const std::function<void(cv::FileStorage&)>& body) {
-    cv::FileStorage fs;
-    try {
-        fs.open(tmpPath, cv::FileStorage::WRITE);
-    } catch (const cv::Exception&) {
-    }
-    if (!fs.isOpened()) couldNotDo("could not write '" + tmpPath + "'");
-    body(fs);
-    fs.release();
+    // storageDocument(): the format from the name (tmpPath keeps its extension), portable text.
+    const std::string text = storageDocument(storageFormatFor(tmpPath), body);
+    std::ofstream out(tmpPath, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) couldNotDo("could not write '" + tmpPath + "'");
 }
 
 }  // namespace omnicalib

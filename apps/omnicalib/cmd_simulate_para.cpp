@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "output_files.hpp"
 
 namespace omnicalib {
 namespace {
@@ -74,9 +75,7 @@ void run(const ParaPointsOptions& o) {
         csv.close();
         if (!csv) couldNotDo("could not write '" + o.output + "'");
     };
-    auto writeTruth = [&](const std::string& tmp) {
-        cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
-        if (!fs.isOpened()) couldNotDo("could not write '" + o.truth + "'");
+    auto writeTruth = [&](cv::FileStorage& fs) {
         fs << "model"
            << "para";
         fs << "r_c" << o.rc << "f_c" << o.fc << "s_k" << o.sk << "c_x" << o.cx << "c_y" << o.cy;
@@ -94,22 +93,14 @@ void run(const ParaPointsOptions& o) {
                << "conic" << std::vector<double>(w.val, w.val + 6) << "}";
         }
         fs << "]";
-        fs.release();
     };
-    if (o.truth.empty()) {
-        writeAtomically(o.output, writeCsv);
-        return;
-    }
-    // Both files or neither: the CSV is published only after the truth was written.
-    const std::string tmpCsv = temporaryPathFor(o.output);
-    try {
-        writeCsv(tmpCsv);
-        writeAtomically(o.truth, writeTruth);
-        commitTemporary(tmpCsv, o.output);
-    } catch (...) {
-        std::remove(tmpCsv.c_str());
-        throw;
-    }
+    // Both files or neither: they are published together.
+    OutputFiles outputs;
+    outputs.write(o.output, writeCsv);
+    if (!o.truth.empty()) outputs.writeStorage(o.truth, writeTruth);
+    outputs.commit();
+    std::printf("%s: %d line-images x %d points, H_c f_c %.2f px, r_c %.4f, s_k %.2f px\n",
+                o.output.c_str(), o.lines, o.points, o.fc, o.rc, o.sk);
 }
 
 void setup(CLI::App& parent) {

@@ -13,6 +13,8 @@
 #include "cli_common.hpp"
 #include "cmd_simulate_camera.hpp"
 #include "command_registry.hpp"
+#include "output_files.hpp"
+#include "progress.hpp"
 
 namespace omnicalib {
 namespace {
@@ -36,32 +38,6 @@ std::string frameName(int i, const char* ext) {
     return name;
 }
 
-//! Files written so far; removed if the job fails, so that no partial sequence is left.
-class Written {
-  public:
-    void add(const std::string& path) { paths_.push_back(path); }
-    void addDir(const std::string& path) { dirs_.push_back(path); }
-    void removeAll() {
-        for (const std::string& p : paths_) std::remove(p.c_str());
-        for (auto it = dirs_.rbegin(); it != dirs_.rend(); ++it) ::rmdir(it->c_str());
-    }
-
-  private:
-    std::vector<std::string> paths_, dirs_;
-};
-
-//! Creates @p dir if missing (its parent must exist); true if it was created.
-bool ensureDir(const std::string& dir, const std::string& what) {
-    struct stat st;
-    if (stat(dir.c_str(), &st) == 0) {
-        if (!S_ISDIR(st.st_mode)) badInput(what + " '" + dir + "' exists and is not a folder");
-        return false;
-    }
-    if (::mkdir(dir.c_str(), 0777) != 0)
-        badInput("cannot create " + what + " '" + dir + "': " + std::strerror(errno));
-    return true;
-}
-
 void writeMatrixRow(std::ostream& os, const CameraPose& p) {
     char buf[64];
     for (int k = 0; k < 3; ++k) {
@@ -75,7 +51,7 @@ void writeMatrixRow(std::ostream& os, const CameraPose& p) {
 }
 
 void run(SequenceOptions o) {
-    while (o.output.size() > 1 && o.output.back() == '/') o.output.pop_back();
+    o.output = folderPath(o.output);
     const SimCamera sc = resolveSimCamera(o.camera);
     const RenderParams base = resolveRenderParams(o.render);
     const int view = parseView(o.render.view);
@@ -102,11 +78,12 @@ void run(SequenceOptions o) {
     motion.seed = o.render.seed > 0 ? static_cast<uint64>(o.render.seed) : 1;
     const std::vector<CameraPose> poses = corridorTrajectory(scene, start, o.frames, motion);
 
-    Written written;
-    try {
-        if (ensureDir(o.output, "output folder")) written.addDir(o.output);
+    // Every file goes to a temporary and is published at the end, only if the run succeeds.
+    OutputFiles outputs;
+    {
+        outputs.createFolder(o.output);
         const std::string framesDir = o.output + "/frames";
-        if (ensureDir(framesDir, "frames folder")) written.addDir(framesDir);
+        outputs.createFolder(framesDir);
         requireWritable(framesDir + "/" + frameName(0, "png"));
         requireWritable(o.output + "/sequence.yaml");
 
@@ -117,14 +94,11 @@ void run(SequenceOptions o) {
             p.noiseSeed = base.noiseSeed + static_cast<uint64>(i);  // fresh noise per frame
             const SyntheticImage img = renderSyntheticImage(sc.camera, sc.size, scene, poses[i], p);
             const std::string png = framesDir + "/" + frameName(i, "png");
-            writeImageAtomically(png, img.image);
-            written.add(png);
+            outputs.writeImage(png, img.image);
             if (o.frameTruth) {
                 const std::string yaml = framesDir + "/" + frameName(i, "yaml");
-                writeAtomically(yaml, [&](const std::string& tmp) {
-                    writeStorage(tmp, [&](cv::FileStorage& fs) { writeSyntheticTruth(fs, img); });
-                });
-                written.add(yaml);
+                outputs.writeStorage(yaml,
+                                     [&](cv::FileStorage& fs) { writeSyntheticTruth(fs, img); });
             }
             progress.update(i + 1);
         }
@@ -133,7 +107,7 @@ void run(SequenceOptions o) {
             (static_cast<double>(cv::getTickCount()) - t0) / cv::getTickFrequency();
 
         const std::string csvPath = o.output + "/poses.csv";
-        writeAtomically(csvPath, [&](const std::string& tmp) {
+        outputs.write(csvPath, [&](const std::string& tmp) {
             std::ofstream csv(tmp);
             csv << "frame,file,x,y,z,r00,r01,r02,r10,r11,r12,r20,r21,r22\n";
             for (int i = 0; i < o.frames; ++i) {
@@ -144,50 +118,43 @@ void run(SequenceOptions o) {
             csv.close();
             if (!csv) couldNotDo("could not write '" + csvPath + "'");
         });
-        written.add(csvPath);
 
         const std::string yamlPath = o.output + "/sequence.yaml";
-        writeAtomically(yamlPath, [&](const std::string& tmp) {
-            writeStorage(tmp, [&](cv::FileStorage& fs) {
-                sc.camera.write(fs);
-                fs << "image_size" << std::vector<int>{sc.size.width, sc.size.height};
-                fs << "view" << o.render.view << "corridor_seed"
-                   << static_cast<double>(o.render.seed);
-                fs << "render"
-                   << "{";
-                base.write(fs);
-                fs << "}";
-                fs << "motion"
-                   << "{"
-                   << "step_m" << o.step << "yaw_deg" << o.yaw << "pitch_deg" << o.pitch
-                   << "roll_deg" << o.roll << "sway_m" << o.sway << "bob_m" << motion.bobMetres
-                   << "period_frames" << o.period << "seed" << static_cast<double>(motion.seed)
+        outputs.writeStorage(yamlPath, [&](cv::FileStorage& fs) {
+            sc.camera.write(fs);
+            fs << "image_size" << std::vector<int>{sc.size.width, sc.size.height};
+            fs << "view" << o.render.view << "corridor_seed" << static_cast<double>(o.render.seed);
+            fs << "render"
+               << "{";
+            base.write(fs);
+            fs << "}";
+            fs << "motion"
+               << "{"
+               << "step_m" << o.step << "yaw_deg" << o.yaw << "pitch_deg" << o.pitch << "roll_deg"
+               << o.roll << "sway_m" << o.sway << "bob_m" << motion.bobMetres << "period_frames"
+               << o.period << "seed" << static_cast<double>(motion.seed) << "}";
+            fs << "pose_convention"
+               << "rotation (row-major) is world-from-camera: camera = rotation^T (world - "
+                  "position); world x across, y along the corridor, z up; metres";
+            fs << "frames"
+               << "[";
+            for (int i = 0; i < o.frames; ++i) {
+                std::vector<double> R(poses[i].rotation.val, poses[i].rotation.val + 9);
+                fs << "{"
+                   << "file"
+                   << "frames/" + frameName(i, "png") << "rotation" << R << "position"
+                   << std::vector<double>{poses[i].position[0], poses[i].position[1],
+                                          poses[i].position[2]}
                    << "}";
-                fs << "pose_convention"
-                   << "rotation (row-major) is world-from-camera: camera = rotation^T (world - "
-                      "position); world x across, y along the corridor, z up; metres";
-                fs << "frames"
-                   << "[";
-                for (int i = 0; i < o.frames; ++i) {
-                    std::vector<double> R(poses[i].rotation.val, poses[i].rotation.val + 9);
-                    fs << "{"
-                       << "file"
-                       << "frames/" + frameName(i, "png") << "rotation" << R << "position"
-                       << std::vector<double>{poses[i].position[0], poses[i].position[1],
-                                              poses[i].position[2]}
-                       << "}";
-                }
-                fs << "]";
-            });
+            }
+            fs << "]";
         });
+        outputs.commit();
         std::printf(
             "%s: %d frames %dx%d %s, %.1f frames/s; poses in %s/poses.csv and "
             "%s/sequence.yaml\n",
             framesDir.c_str(), o.frames, sc.size.width, sc.size.height, sc.camera.name().c_str(),
             o.frames / std::max(seconds, 1e-9), o.output.c_str(), o.output.c_str());
-    } catch (...) {
-        written.removeAll();
-        throw;
     }
 }
 
@@ -199,7 +166,8 @@ void setup(CLI::App& parent) {
         "A fixed lens moving forward --step metres per frame with small oscillating rotations "
         "and sway. Writes DIR/frames/0000.png..., DIR/poses.csv and DIR/sequence.yaml "
         "(per-frame poses) and, with --frame-truth, the ground truth of every frame "
-        "(DIR/frames/0000.yaml...). Progress goes to stderr when it is a terminal.");
+        "(DIR/frames/0000.yaml...). Progress goes to stderr (a bar on a terminal, a line every few "
+        "seconds otherwise). A run that fails leaves every existing file as it was.");
     addSimCameraOptions(sub, o->camera);
     o->render.sampling = "adaptive";  // hundreds of frames: fast by default
     addSimRenderOptions(sub, o->render, false);

@@ -10,7 +10,11 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "detect_choices.hpp"
+#include "detection_yaml.hpp"
 #include "frame_source.hpp"
+#include "output_files.hpp"
+#include "progress.hpp"
 #include "rvl_sequence.hpp"
 
 namespace omnicalib {
@@ -34,23 +38,20 @@ struct VideoOptions {
     bool noPrior = false;
 };
 
-int parseSolver(const std::string& s) {
-    if (s == "3pt") return cv::omnilines::SOLVER_3PT;
-    if (s == "2pt") return cv::omnilines::SOLVER_2PT_FIRST;
-    if (s == "2pt2") return cv::omnilines::SOLVER_2PT_SECOND;
-    badInput("unknown solver '" + s + "' (valid: 3pt, 2pt, 2pt2)");
-}
-
 //! What one frame produced.
 struct FrameRow {
     long index = 0;
     double rvl = 0;
     int lines = 0;
     const char* status = "unreadable";
+    bool pointKnown = false;  //!< the principal point was decided when this frame was processed
 };
 
-//! Detection over the frames, with the reuse across frames of the issue: one detector (its
-//! buffers), the valid area of the first good frame, and the r_vl prior of RvlHistory.
+/** Detection over the frames, with the reuse across frames of the issue: one detector (its
+    buffers), the valid area of the first good frame, and the r_vl prior of RvlHistory. The
+    principal point is given, or estimated once, in the first frame with line-images
+    (estimatePrincipalPoint(), as detect does), and then fixed for the whole sequence: estimating
+    it in every frame would cost several detections per frame. */
 class SequenceRunner {
   public:
     SequenceRunner(const VideoOptions& o, int model, const cv::Mat& userMask)
@@ -59,6 +60,12 @@ class SequenceRunner {
         params_.hyperFocal = o.hyperFocal;
         params_.seed = o.seed;
         detector_ = LineImageDetector::create(params_);
+        if (!o.principalPoint.empty()) {
+            point_.principalPoint = point_.start =
+                parsePoint(o.principalPoint, "--principal-point");
+            point_.status = cv::omnilines::PRINCIPAL_POINT_GIVEN;
+            pointFrame_ = 0;
+        }
     }
 
     FrameRow process(const Frame& frame, DetectionResult& result) {
@@ -66,10 +73,7 @@ class SequenceRunner {
         row.index = frame.index;
         if (frame.image.empty()) return row;
         const cv::Size size = frame.image.size();
-        cv::Point2d pp(size.width / 2.0, size.height / 2.0);
-        if (!opts_.principalPoint.empty())
-            pp = parsePoint(opts_.principalPoint, "--principal-point");
-        if (!(pp.x >= 0 && pp.y >= 0 && pp.x < size.width && pp.y < size.height)) {
+        if (pointFrame_ >= 0 && !pointInside(size)) {
             if (!firstSize_.empty()) return row;  // a frame of another size: cannot be processed
             badInput("--principal-point lies outside the " + std::to_string(size.width) + "x" +
                      std::to_string(size.height) + " frames");
@@ -85,13 +89,26 @@ class SequenceRunner {
         } else if (!cachedArea_.empty() && cachedArea_.size() == size) {
             mask = cachedArea_;
         }
-        double lo = 0, hi = 0;
-        const bool usePrior = !opts_.noPrior && history_.prior(lo, hi);
-        detectWith(frame.image, pp, mask, usePrior ? lo : 0, usePrior ? hi : 0, result);
-        // A frame that the prior starved is tried once more without it, so that a change of
-        // camera, or a prior made by a bad run of frames, is not carried on forever.
-        if (usePrior && (!result.found() || result.lines.size() < 3))
-            detectWith(frame.image, pp, mask, 0, 0, result);
+        if (pointFrame_ < 0) {
+            // Not decided yet: this frame's detection is the estimate's.
+            detector_->setParams(params_);
+            cv::omnilines::PrincipalPointEstimate estimate;
+            cv::omnilines::estimatePrincipalPoint(detector_, frame.image, model_, result, estimate,
+                                                  mask);
+            if (result.found()) {
+                point_ = estimate;
+                pointFrame_ = frame.index;
+            }
+        } else {
+            double lo = 0, hi = 0;
+            const bool usePrior = !opts_.noPrior && history_.prior(lo, hi);
+            detectWith(frame.image, mask, usePrior ? lo : 0, usePrior ? hi : 0, result);
+            // A frame that the prior starved is tried once more without it, so that a change of
+            // camera, or a prior made by a bad run of frames, is not carried on forever.
+            if (usePrior && (!result.found() || result.lines.size() < 3))
+                detectWith(frame.image, mask, 0, 0, result);
+        }
+        row.pointKnown = pointFrame_ >= 0;
         if (!result.found()) {
             row.status = "no_lines";
             return row;
@@ -105,14 +122,24 @@ class SequenceRunner {
         return row;
     }
 
+    //! The principal point used, and how it was obtained (valid once a frame decided it).
+    const cv::omnilines::PrincipalPointEstimate& principalPoint() const { return point_; }
+    //! The frame the point was estimated in (0 when given), -1 while undecided.
+    long principalPointFrame() const { return pointFrame_; }
+
   private:
-    void detectWith(const cv::Mat& image, cv::Point2d pp, const cv::Mat& mask, double lo, double hi,
+    bool pointInside(cv::Size size) const {
+        const cv::Point2d& pp = point_.principalPoint;
+        return pp.x >= 0 && pp.y >= 0 && pp.x < size.width && pp.y < size.height;
+    }
+
+    void detectWith(const cv::Mat& image, const cv::Mat& mask, double lo, double hi,
                     DetectionResult& result) {
         LineImageDetector::Params p = params_;
         p.rvlMin = lo;
         p.rvlMax = hi;
         detector_->setParams(p);
-        detector_->detect(image, model_, pp, result,
+        detector_->detect(image, model_, point_.principalPoint, result,
                           mask.empty() ? cv::noArray() : cv::InputArray(mask));
     }
 
@@ -124,10 +151,26 @@ class SequenceRunner {
     LineImageDetector::Params params_;
     cv::Ptr<LineImageDetector> detector_;
     RvlHistory history_;
+    cv::omnilines::PrincipalPointEstimate point_;
+    long pointFrame_ = -1;
 };
 
-void writeSummary(const std::string& path, const VideoOptions& o, const std::vector<FrameRow>& rows,
-                  double seconds, double decodeSeconds) {
+//! One CSV row: frame,r_vl,lines,status,u0,v0,principal_point_status.
+std::string csvRow(const FrameRow& row, const cv::omnilines::PrincipalPointEstimate& point) {
+    std::string s = std::to_string(row.index) + ',';
+    if (std::string(row.status) == "ok") s += cv::format("%.4f", row.rvl);
+    s += ',' + std::to_string(row.lines) + ',' + row.status + ',';
+    if (row.pointKnown)
+        s += cv::format("%.4f,%.4f,", point.principalPoint.x, point.principalPoint.y) +
+             cv::omnilines::principalPointStatusName(point.status);
+    else
+        s += ",,";
+    return s + '\n';
+}
+
+void writeSummary(OutputFiles& outputs, const std::string& path, const VideoOptions& o,
+                  const std::vector<FrameRow>& rows, const SequenceRunner& runner, double seconds,
+                  double decodeSeconds) {
     std::vector<double> rvls;
     int ok = 0, none = 0, unreadable = 0;
     for (const FrameRow& r : rows) {
@@ -152,10 +195,13 @@ void writeSummary(const std::string& path, const VideoOptions& o, const std::vec
                               ? sorted[sorted.size() / 2]
                               : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
     const RobustEstimate robust = robustLocation(rvls);
-    writeAtomically(path, [&](const std::string& tmp) {
-        cv::FileStorage fs(tmp, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-        if (!fs.isOpened()) couldNotDo("cannot write '" + path + "'");
+    outputs.writeStorage(path, [&](cv::FileStorage& fs) {
         fs << "input" << o.input << "model" << o.model;
+        const cv::omnilines::PrincipalPointEstimate& pp = runner.principalPoint();
+        fs << "principal_point"
+           << "[:" << pp.principalPoint.x << pp.principalPoint.y << "]";
+        writePrincipalPointChoice(fs, pp);
+        fs << "principal_point_frame" << static_cast<int>(runner.principalPointFrame());
         fs << "frames" << static_cast<int>(rows.size()) << "frames_ok" << ok << "frames_no_lines"
            << none << "frames_unreadable" << unreadable;
         fs << "r_vl_median" << median << "r_vl_mean" << mean << "r_vl_std" << stddev;
@@ -163,14 +209,11 @@ void writeSummary(const std::string& path, const VideoOptions& o, const std::vec
            << "r_vl_sequence_frames" << robust.inliers;
         fs << "seconds" << seconds << "decode_seconds" << decodeSeconds << "frames_per_second"
            << (seconds > 0 ? rows.size() / seconds : 0.0);
-        fs.release();
     });
 }
 
 void run(const VideoOptions& o) {
-    const int model = parseModel(o.model);
-    if (model == cv::omnilines::MODEL_PERSPECTIVE)
-        badInput("the perspective model has no r_vl to estimate");
+    const int model = parseModel(o.model, MODELS_WITH_RVL);
     parseSolver(o.solver);
     if (model == cv::omnilines::MODEL_HYPER && !(o.hyperFocal > 0))
         badInput("the hyper model needs --hyper-focal F > 0");
@@ -186,48 +229,36 @@ void run(const VideoOptions& o) {
 
     FrameSource source(o.input);
     SequenceRunner runner(o, model, mask);
-    Progress progress("video", source.expectedFrames() > 0 ? source.expectedFrames() : 0);
-    const std::string csvTmp = temporaryPathFor(o.output);
+    // Declared before the streams: on an exception they close first, then the temporaries go.
+    OutputFiles outputs;
+    const std::string csvTmp = outputs.reserve(o.output);
     std::ofstream csv(csvTmp);
     if (!csv) couldNotDo("cannot write '" + o.output + "'");
-    csv << "frame,r_vl,lines,status\n";
-    std::string videoTmp;
+    csv << "frame,r_vl,lines,status,u0,v0,principal_point_status\n";
     cv::VideoWriter writer;
     std::vector<FrameRow> rows;
+    Progress progress("video", source.expectedFrames() > 0 ? source.expectedFrames() : 0);
     const int64 start = cv::getTickCount();
     Frame frame;
     DetectionResult result;
-    try {
-        while (source.next(frame)) {
-            const FrameRow row = runner.process(frame, result);
-            rows.push_back(row);
-            csv << row.index << ',';
-            if (std::string(row.status) == "ok") csv << cv::format("%.4f", row.rvl);
-            csv << ',' << row.lines << ',' << row.status << '\n';
-            if (!o.overlayVideo.empty() && !frame.image.empty()) {
-                cv::Mat canvas;
-                cv::cvtColor(frame.image, canvas, cv::COLOR_GRAY2BGR);
-                if (std::string(row.status) == "ok") cv::omnilines::drawDetection(canvas, result);
-                if (!writer.isOpened()) {
-                    videoTmp = temporaryPathFor(o.overlayVideo);
-                    writer.open(videoTmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25,
-                                canvas.size());
-                    if (!writer.isOpened())
-                        badInput("cannot write the overlay video '" + o.overlayVideo +
-                                 "' (use an .avi name)");
-                }
-                writer.write(canvas);
+    while (source.next(frame)) {
+        const FrameRow row = runner.process(frame, result);
+        rows.push_back(row);
+        csv << csvRow(row, runner.principalPoint());
+        if (!o.overlayVideo.empty() && !frame.image.empty()) {
+            cv::Mat canvas;
+            cv::cvtColor(frame.image, canvas, cv::COLOR_GRAY2BGR);
+            if (std::string(row.status) == "ok") cv::omnilines::drawDetection(canvas, result);
+            if (!writer.isOpened()) {
+                writer.open(outputs.reserve(o.overlayVideo),
+                            cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25, canvas.size());
+                if (!writer.isOpened())
+                    badInput("cannot write the overlay video '" + o.overlayVideo +
+                             "' (use an .avi name)");
             }
-            progress.update(static_cast<long>(rows.size()));
+            writer.write(canvas);
         }
-    } catch (...) {
-        csv.close();
-        std::remove(csvTmp.c_str());
-        if (!videoTmp.empty()) {
-            writer.release();
-            std::remove(videoTmp.c_str());
-        }
-        throw;
+        progress.update(static_cast<long>(rows.size()));
     }
     progress.finish();
     const double seconds = static_cast<double>(cv::getTickCount() - start) / cv::getTickFrequency();
@@ -235,18 +266,16 @@ void run(const VideoOptions& o) {
     writer.release();
     const bool anyOk = std::any_of(rows.begin(), rows.end(),
                                    [](const FrameRow& r) { return std::string(r.status) == "ok"; });
-    if (!anyOk) {
-        std::remove(csvTmp.c_str());
-        if (!videoTmp.empty()) std::remove(videoTmp.c_str());
+    if (!anyOk)
         couldNotDo("no line-image found in any of the " + std::to_string(rows.size()) +
                    " frames of '" + o.input + "'");
-    }
-    if (!csv.good() && !csv.eof()) couldNotDo("could not write '" + o.output + "'");
-    commitTemporary(csvTmp, o.output);
-    if (!videoTmp.empty()) commitTemporary(videoTmp, o.overlayVideo);
-    if (!o.summary.empty()) writeSummary(o.summary, o, rows, seconds, source.decodeSeconds());
-    std::fprintf(stderr, "video: %zu frames in %.2f s (%.1f frames/s)\n", rows.size(), seconds,
-                 seconds > 0 ? rows.size() / seconds : 0.0);
+    if (!csv) couldNotDo("could not write '" + o.output + "'");
+    if (!o.summary.empty())
+        writeSummary(outputs, o.summary, o, rows, runner, seconds, source.decodeSeconds());
+    outputs.commit();
+    std::fprintf(stderr, "video: %zu frames in %.2f s (%.1f frames/s), principal point %s\n",
+                 rows.size(), seconds, seconds > 0 ? rows.size() / seconds : 0.0,
+                 principalPointSummary(runner.principalPoint()).c_str());
 }
 
 void setup(CLI::App& app) {
@@ -256,12 +285,14 @@ void setup(CLI::App& app) {
     sub->add_option("input", o->input,
                     "a video file, or an image-sequence pattern such as frames/%04d.png")
         ->required();
-    sub->add_option("--model", o->model,
-                    "camera model: para, hyper, equiangular, stereographic, "
-                    "orthographic, equisolid")
+    sub->add_option(
+           "--model", o->model,
+           "camera model: " + modelNameList(MODELS_WITH_RVL) + " (equidistant is equiangular)")
         ->required();
     sub->add_option("--principal-point", o->principalPoint,
-                    "U,V in pixels (default: the frame centre)");
+                    "U,V in pixels (default: estimated once, as by detect, in the first frame "
+                    "with line-images, then fixed; the CSV and the summary record it and its "
+                    "principal_point_status)");
     sub->add_option("--mask", o->mask, "image of the valid area (white = valid), the frames' size");
     sub->add_option("--hyper-focal", o->hyperFocal,
                     "hyper only: the focal f of [BC Table 2], pixels");
@@ -271,7 +302,9 @@ void setup(CLI::App& app) {
     sub->add_option("--threads", o->threads, "worker threads for the detector")
         ->capture_default_str();
     sub->add_option("--seed", o->seed, "seed of the RANSAC generators")->capture_default_str();
-    sub->add_option("-o,--output", o->output, "per-frame CSV: frame,r_vl,lines,status")->required();
+    sub->add_option("-o,--output", o->output,
+                    "per-frame CSV: frame,r_vl,lines,status,u0,v0,principal_point_status")
+        ->required();
     sub->add_option("--summary", o->summary, "YAML summary: counts, r_vl statistics, throughput");
     sub->add_option("--overlay-video", o->overlayVideo,
                     "an .avi (MJPG) with the line-images drawn on every frame");
@@ -279,7 +312,9 @@ void setup(CLI::App& app) {
                   "do not narrow each frame's search with the r_vl of earlier frames");
     sub->footer(
         "Each frame is one CSV row with status ok, no_lines or unreadable; a bad frame never ends "
-        "the run.\nExit codes: 0 done, 1 no line-image in any frame, 2 bad input.");
+        "the run.\nExit codes: 0 done, 1 no line-image in any frame, 2 bad input. The outputs are "
+        "published together when the run succeeds; a run that fails leaves every existing file "
+        "as it was.");
     sub->callback([o]() { run(*o); });
 }
 

@@ -19,6 +19,8 @@
 
 #include "cli_common.hpp"
 #include "detect_choices.hpp"
+#include "output_files.hpp"
+#include "progress.hpp"
 
 namespace omnicalib {
 
@@ -66,6 +68,8 @@ struct Row {
 
 struct Job {
     const DetectBatchOptions* o = nullptr;
+    std::string outputDir;  //!< -o without a trailing slash
+    OutputFiles* outputs = nullptr;
     int model = 0;
     bool ppGiven = false;
     cv::Point2d pp;
@@ -113,13 +117,11 @@ void processImage(const Job& job, Row& row) {
     prov.seed = job.o->seed;
     prov.inlierPoints = job.o->inlierPoints;
     try {
-        writeAtomically(job.o->outputDir + "/" + resultName(row.image),
-                        [&](const std::string& tmp) {
-                            cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
-                            if (!fs.isOpened()) couldNotDo("cannot write '" + tmp + "'");
-                            writeDetection(fs, result, prov);
-                            writeDetectionChoices(fs, choices);
-                        });
+        job.outputs->writeStorage(job.outputDir + "/" + resultName(row.image),
+                                  [&](cv::FileStorage& fs) {
+                                      writeDetection(fs, result, prov);
+                                      writeDetectionChoices(fs, choices);
+                                  });
     } catch (const std::exception&) {
         row.status = "write_failed";
         return;
@@ -129,25 +131,25 @@ void processImage(const Job& job, Row& row) {
     row.status = "ok";
 }
 
-//! Checks (or creates) the output folder before any work.
-void prepareOutputDir(const DetectBatchOptions& o, const std::vector<std::string>& folders) {
-    if (o.outputDir.empty()) badInput("-o DIR is required");
-    const std::string ext = lowerExtension(o.outputDir);
+//! Checks the output folder @p dir (-o without its trailing slash) before any work.
+void prepareOutputDir(const std::string& dir, const std::vector<std::string>& folders) {
+    if (dir.empty()) badInput("-o DIR is required");
+    const std::string ext = lowerExtension(dir);
     if (ext == "yaml" || ext == "yml" || ext == "json" || ext == "xml" || ext == "csv")
-        badInput("-o '" + o.outputDir +
+        badInput("-o '" + dir +
                  "' must be a folder in batch mode (several images or a directory as input)");
     struct stat st;
-    if (stat(o.outputDir.c_str(), &st) == 0) {
-        if (!S_ISDIR(st.st_mode)) badInput("-o '" + o.outputDir + "' exists and is not a folder");
-        if (access(o.outputDir.c_str(), W_OK) != 0)
-            badInput("-o '" + o.outputDir + "': the folder is not writable");
+    if (stat(dir.c_str(), &st) == 0) {
+        if (!S_ISDIR(st.st_mode)) badInput("-o '" + dir + "' exists and is not a folder");
+        if (access(dir.c_str(), W_OK) != 0)
+            badInput("-o '" + dir + "': the folder is not writable");
         for (const std::string& f : folders)
-            if (realPath(f) == realPath(o.outputDir))
-                badInput("-o '" + o.outputDir + "' is an input folder; choose another folder");
+            if (realPath(f) == realPath(dir))
+                badInput("-o '" + dir + "' is an input folder; choose another folder");
         return;
     }
     // A new folder: its parent must exist and be writable (checked like any output path).
-    requireWritable(o.outputDir);
+    requireWritable(dir);
 }
 
 }  // namespace
@@ -232,10 +234,12 @@ void runDetectBatch(const DetectBatchOptions& o) {
     if (!o.shard.empty()) parseShard(o.shard, shardIndex, shardCount);
     Job job;
     job.o = &o;
-    job.model = o.model == "auto" ? kAutoModel : parseModel(o.model);
-    if (job.model == MODEL_PERSPECTIVE) badInput("--model perspective has no r_vl to detect");
-    if (o.hyperFocalGiven && !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0))
-        badInput("--hyper-focal must be a finite number > 0");
+    job.outputDir = folderPath(o.outputDir);
+    job.model = parseModel(o.model, MODELS_WITH_RVL_OR_AUTO);
+    // The bound of omnicalib models: a focal beyond 1e7 px is a parabolic mirror (use para).
+    if (o.hyperFocalGiven &&
+        !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
+        badInput("--hyper-focal must be a number in (0, 1e7] pixels");
     if (job.model == MODEL_HYPER && !o.hyperFocalGiven)
         badInput("--model hyper needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
     job.params = o.params;
@@ -255,14 +259,15 @@ void runDetectBatch(const DetectBatchOptions& o) {
     std::vector<std::string> folders;
     for (const std::string& in : o.inputs)
         if (isDirectory(in)) folders.push_back(in);
-    prepareOutputDir(o, folders);
-    const std::string summary = o.outputDir + "/" +
+    prepareOutputDir(job.outputDir, folders);
+    const std::string summary = job.outputDir + "/" +
                                 (shardCount > 1 ? "summary-" + std::to_string(shardIndex) + "-of-" +
                                                       std::to_string(shardCount) + ".csv"
                                                 : std::string("summary.csv"));
-    if (!isDirectory(o.outputDir) && ::mkdir(o.outputDir.c_str(), 0777) != 0 &&
-        !isDirectory(o.outputDir))
-        couldNotDo("could not create folder '" + o.outputDir + "'");
+    // Every result goes to a temporary and is published at the end, only if the run succeeds.
+    OutputFiles outputs;
+    job.outputs = &outputs;
+    outputs.createFolder(job.outputDir);
 
     const std::vector<std::string> mine = shardOf(all, shardIndex, shardCount);
     std::vector<Row> rows(mine.size());
@@ -287,25 +292,23 @@ void runDetectBatch(const DetectBatchOptions& o) {
     progress.finish();
 
     std::map<std::string, int> counts;
-    writeAtomically(summary, [&](const std::string& tmp) {
-        std::ofstream csv(tmp);
-        if (!csv) couldNotDo("cannot write '" + summary + "'");
-        csv << "image,r_vl,lines,status\n";
-        for (const Row& r : rows) {
-            csv << csvField(r.image) << ',';
-            if (r.status == "ok") csv << cv::format("%.4f", r.rvl);
-            csv << ',' << r.lines << ',' << r.status << '\n';
-        }
-        csv.close();
-        if (!csv) couldNotDo("could not write '" + summary + "'");
-    });
     std::string tally;
     for (const Row& r : rows) ++counts[r.status];
     for (const auto& c : counts) tally += ", " + c.first + " " + std::to_string(c.second);
-    std::printf("%s: %zu images%s\n", summary.c_str(), rows.size(), tally.c_str());
     if (!rows.empty() && counts["ok"] == 0)
         couldNotDo("no line-image found in any of the " + std::to_string(rows.size()) +
-                   " images (see '" + summary + "')");
+                   " images (" + tally.substr(2) + "); nothing was written");
+    std::string csv = "image,r_vl,lines,status\n";
+    for (const Row& r : rows) {
+        csv += csvField(r.image) + ',';
+        if (r.status == "ok") csv += cv::format("%.4f", r.rvl);
+        csv += ',' + std::to_string(r.lines) + ',' + r.status + '\n';
+        // This run's result for the image is no file: an older one would contradict the summary.
+        if (r.status != "ok") outputs.removeAtCommit(job.outputDir + "/" + resultName(r.image));
+    }
+    outputs.writeText(summary, csv);
+    outputs.commit();
+    std::printf("%s: %zu images%s\n", summary.c_str(), rows.size(), tally.c_str());
 }
 
 }  // namespace omnicalib

@@ -17,7 +17,7 @@ struct DetectBatchOptions {
     std::vector<std::string> inputs;  //!< images and folders
     std::string outputDir;            //!< -o: the folder of the results
     std::string model;
-    std::string principalPoint;  //!< "" = each image's centre
+    std::string principalPoint;  //!< "" = estimated in each image
     std::string mask;
     bool invertMask = false;
     double hyperFocal = 0;

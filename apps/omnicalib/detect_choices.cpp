@@ -32,8 +32,7 @@ void detectWithChoices(const LineImageDetector::Params& params, const cv::Mat& i
     estimatePrincipalPoint(detector, image, model, result, choices.principalPoint, mask);
 }
 
-void writeDetectionChoices(cv::FileStorage& fs, const DetectionChoices& c) {
-    const PrincipalPointEstimate& p = c.principalPoint;
+void writePrincipalPointChoice(cv::FileStorage& fs, const PrincipalPointEstimate& p) {
     fs << "principal_point_status" << principalPointStatusName(p.status);
     if (p.status != PRINCIPAL_POINT_GIVEN) {
         fs << "principal_point_start"
@@ -43,6 +42,21 @@ void writeDetectionChoices(cv::FileStorage& fs, const DetectionChoices& c) {
             fs << "principal_point_sd" << p.standardDeviationPx;
         if (!p.reason.empty()) fs << "principal_point_note" << p.reason;
     }
+}
+
+std::string principalPointSummary(const PrincipalPointEstimate& p) {
+    std::string s = cv::format("(%.1f, %.1f) ", p.principalPoint.x, p.principalPoint.y);
+    if (p.status == PRINCIPAL_POINT_GIVEN) return s + "given";
+    if (p.status == PRINCIPAL_POINT_ESTIMATED)
+        return s + (std::isfinite(p.standardDeviationPx)
+                        ? cv::format("estimated (sd %.2f px)", p.standardDeviationPx)
+                        : std::string("estimated"));
+    return s + "ill-conditioned (the start, " + p.startName +
+           (p.reason.empty() ? std::string(")") : ": " + p.reason + ")");
+}
+
+void writeDetectionChoices(cv::FileStorage& fs, const DetectionChoices& c) {
+    writePrincipalPointChoice(fs, c.principalPoint);
     if (!c.modelSelected) return;
     const ModelSelection& s = c.selection;
     fs << "model_selection"

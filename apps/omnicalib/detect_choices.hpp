@@ -10,10 +10,9 @@
 #include <opencv2/omnilines/principal_point.hpp>
 #include <string>
 
-namespace omnicalib {
+#include "cli_common.hpp"
 
-//! The model id omnicalib detect uses for --model auto (not a CameraModelType).
-const int kAutoModel = -1;
+namespace omnicalib {
 
 //! What detectWithChoices() chose, for writeDetectionChoices().
 struct DetectionChoices {
@@ -33,6 +32,15 @@ void detectWithChoices(const cv::omnilines::LineImageDetector::Params& params, c
     principal_point_start_name, principal_point_sd (estimated points), principal_point_note
     (ill-conditioned), and model_selection (--model auto). */
 void writeDetectionChoices(cv::FileStorage& fs, const DetectionChoices& choices);
+
+//! The principal-point keys of writeDetectionChoices() alone (every command writes them).
+void writePrincipalPointChoice(cv::FileStorage& fs,
+                               const cv::omnilines::PrincipalPointEstimate& estimate);
+
+/** @brief The principal point for a command's summary line: "(511.8, 382.1) estimated (sd 0.19
+    px)", "(512.0, 384.0) given", or "(511.5, 383.5) ill-conditioned (the start, image_centre:
+    REASON)". */
+std::string principalPointSummary(const cv::omnilines::PrincipalPointEstimate& estimate);
 
 }  // namespace omnicalib
 

@@ -46,6 +46,22 @@ ParacatadioptricIntrinsics readParaCalibration(const std::string& path) {
     if (!model.empty() && (!model.isString() || static_cast<std::string>(model) != "para"))
         badInput(path + ": model is not 'para' (a paracatadioptric calibration is needed)");
     ParacatadioptricIntrinsics p;
+    if (readParaIntrinsics(root, path, p)) return p;
+    try {
+        const cv::FileNode pp = root["principal_point"];
+        if (pp.empty() || !pp.isSeq() || pp.size() != 2)
+            badInput(path + ": needs 'H_c', or 'f_c', or 'r_vl' and 'principal_point' [u, v]");
+        const double u = static_cast<double>(pp[0]), v = static_cast<double>(pp[1]);
+        p = ParacatadioptricIntrinsics(1, real(root, "r_vl", path), 0, u, v);
+        p.validate();
+    } catch (const cv::Exception& e) {
+        badInput(path + ": " + e.err);
+    }
+    return p;
+}
+
+bool readParaIntrinsics(const cv::FileNode& root, const std::string& path,
+                        ParacatadioptricIntrinsics& p) {
     try {
         const cv::FileNode h = root["H_c"];
         if (!h.empty()) {
@@ -67,17 +83,17 @@ ParacatadioptricIntrinsics readParaCalibration(const std::string& path) {
                                            real(root, "s_k", path), real(root, "c_x", path),
                                            real(root, "c_y", path));
         } else {
-            const cv::FileNode pp = root["principal_point"];
-            if (pp.empty() || !pp.isSeq() || pp.size() != 2)
-                badInput(path + ": needs 'H_c', or 'f_c', or 'r_vl' and 'principal_point' [u, v]");
-            const double u = static_cast<double>(pp[0]), v = static_cast<double>(pp[1]);
-            p = ParacatadioptricIntrinsics(1, real(root, "r_vl", path), 0, u, v);
+            return false;
         }
         p.validate();
     } catch (const cv::Exception& e) {
         badInput(path + ": " + e.err);
     }
-    return p;
+    return true;
+}
+
+cv::Matx22d paraPixelTransform(const ParacatadioptricIntrinsics& p) {
+    return cv::Matx22d(p.rc, p.sk / p.fc, 0, 1 / p.rc);
 }
 
 }  // namespace omnicalib
