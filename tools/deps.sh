@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libopencv-dev libeigen3-dev libnlopt-cxx-dev
           libcli11-dev catch2 gnuplot-nox doxygen
-          clang libclang-rt-14-dev)
+          clang libclang-rt-14-dev
+          python3-yaml)  # the second YAML reader of the file-format tests (/usr/bin/python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
