@@ -5,6 +5,7 @@
 
 #include "opencv2/omnilines/synthetic_scene.hpp"
 #include "synthetic_scene_internal.hpp"
+#include "synthetic_scene_painter.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -12,8 +13,7 @@ namespace omnilines {
 using namespace scene_detail;
 
 double SceneFace::intensityAt(Point2d ab) const {
-    int64_t region;
-    return regionAt(*this, 0, ab, region);
+    return FacePainter(*this, false).intensityAt(ab);
 }
 
 Scene Scene::box(Point3d boxMin, Point3d boxMax, const std::vector<double>& faceIntensities) {
@@ -57,9 +57,8 @@ bool Scene::castRay(Point3d origin, Vec3d dir, double& t, int& face, double& int
     if (!contains(origin)) return false;
     const Vec3d o(origin.x, origin.y, origin.z);
     if (!exitBox(boxMin_, boxMax_, o, dir, t, face)) return false;
-    int64_t region;
-    intensity =
-        regionAt(faces_[face], face, faceCoordinates(faces_[face].axis, o + t * dir), region);
+    intensity = FacePainter(faces_[face], false)
+                    .intensityAt(faceCoordinates(faces_[face].axis, o + t * dir));
     return true;
 }
 
@@ -144,7 +143,9 @@ std::vector<SceneSegment> Scene::boundarySegments() const {
     const double tol = 1e-9 * size, eps = 1e-6 * size;
     const double minDiff = 1e-6;  // grey levels
 
-    // Lines inside each face: patch and tile edges.
+    // Lines inside each face: patch and tile edges, cut where they enter or leave a distractor.
+    std::vector<FacePainter> painters;
+    for (const SceneFace& f : faces_) painters.emplace_back(f, false);
     std::vector<std::vector<Candidate> > cand[2];
     for (const SceneFace& f : faces_)
         for (int w = 0; w < 2; ++w) cand[w].push_back(faceCandidates(f, w, tol));
@@ -154,15 +155,18 @@ std::vector<SceneSegment> Scene::boundarySegments() const {
             // A line of constant coordinate w runs along the other coordinate.
             const double s0 = w == 0 ? f.extent.y : f.extent.x;
             const double s1 = s0 + (w == 0 ? f.extent.height : f.extent.width);
-            const std::vector<double> cuts = values(cand[1 - w][fi]);
+            const std::vector<double> faceCuts = values(cand[1 - w][fi]);
+            const FacePainter& painter = painters[fi];
             for (const Candidate& c : cand[w][fi]) {
                 const auto at = [&](double across, double along) {
                     return w == 0 ? Point2d(across, along) : Point2d(along, across);
                 };
                 const auto differs = [&](double s) {
-                    return std::abs(f.intensityAt(at(c.value - eps, s)) -
-                                    f.intensityAt(at(c.value + eps, s))) > minDiff;
+                    return std::abs(painter.intensityAt(at(c.value - eps, s)) -
+                                    painter.intensityAt(at(c.value + eps, s))) > minDiff;
                 };
+                std::vector<double> cuts = faceCuts;
+                painter.distractorCrossings(w, c.value, s0, s1, cuts);
                 std::vector<std::pair<double, double> > pieces;
                 boundaryIntervals(s0, s1, cuts, differs, pieces);
                 for (const auto& p : pieces)
@@ -189,6 +193,10 @@ std::vector<SceneSegment> Scene::boundarySegments() const {
                         faceAxes(faces_[f].axis, ia, ib);
                         const std::vector<double> v = values(cand[ia == k3 ? 0 : 1][f]);
                         cuts.insert(cuts.end(), v.begin(), v.end());
+                        // The edge is the line "face coordinate (ia == k3 ? b : a) = the
+                        // other face's offset" of this face.
+                        painters[f].distractorCrossings(ia == k3 ? 1 : 0, f == f1 ? c2 : c1, lo[k3],
+                                                        hi[k3], cuts);
                     }
                     const auto pointAt = [&](double along, double in1, double in2) {
                         double w[3];
@@ -200,9 +208,9 @@ std::vector<SceneSegment> Scene::boundarySegments() const {
                     const double in1 = s1 ? -eps : eps, in2 = s2 ? -eps : eps;
                     const auto differs = [&](double s) {
                         const double i1 =
-                            faces_[f1].intensityAt(faceCoordinates(k1, pointAt(s, c1, c2 + in2)));
+                            painters[f1].intensityAt(faceCoordinates(k1, pointAt(s, c1, c2 + in2)));
                         const double i2 =
-                            faces_[f2].intensityAt(faceCoordinates(k2, pointAt(s, c1 + in1, c2)));
+                            painters[f2].intensityAt(faceCoordinates(k2, pointAt(s, c1 + in1, c2)));
                         return std::abs(i1 - i2) > minDiff;
                     };
                     std::vector<std::pair<double, double> > pieces;

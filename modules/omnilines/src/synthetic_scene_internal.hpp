@@ -1,5 +1,5 @@
 // Internals shared by the synthetic-scene files: face coordinates, the box ray caster and the
-// region ids of the adaptive supersampling.
+// radial back-projection table.
 #ifndef OMNILINES_SRC_SYNTHETIC_SCENE_INTERNAL_HPP
 #define OMNILINES_SRC_SYNTHETIC_SCENE_INTERNAL_HPP
 
@@ -64,30 +64,6 @@ inline bool exitBox(const Point3d& lo, const Point3d& hi, const Vec3d& o, const 
 //! Region id of an outside-the-field-of-view sample.
 constexpr int64_t kOutsideRegion = -1;
 
-/** Grey level at (a, b) of @p f and the id of the region holding it: face index, patch index
-    (or none) and checkerboard cell packed into 64 bits. Two samples with the same id see the
-    same constant-intensity convex region. */
-inline double regionAt(const SceneFace& f, int faceIndex, Point2d ab, int64_t& region) {
-    for (int i = static_cast<int>(f.patches.size()) - 1; i >= 0; --i) {
-        const Rect2d& r = f.patches[i].area;
-        if (ab.x >= r.x && ab.x < r.x + r.width && ab.y >= r.y && ab.y < r.y + r.height) {
-            region = static_cast<int64_t>(faceIndex) | (static_cast<int64_t>(i + 1) << 3);
-            return f.patches[i].intensity;
-        }
-    }
-    if (f.tileSize.width > 0 && f.tileSize.height > 0) {
-        const int64_t ci =
-            static_cast<int64_t>(std::floor((ab.x - f.tileOrigin.x) / f.tileSize.width));
-        const int64_t cj =
-            static_cast<int64_t>(std::floor((ab.y - f.tileOrigin.y) / f.tileSize.height));
-        region =
-            static_cast<int64_t>(faceIndex) | ((ci & 0xFFFFFF) << 16) | ((cj & 0xFFFFFF) << 40);
-        return ((ci + cj) & 1) ? f.tileIntensity : f.intensity;
-    }
-    region = faceIndex;
-    return f.intensity;
-}
-
 /** Back-projection of a radius: the ray through a pixel at centred (x, y), radius r, is
     (k(r) x, s k(r) y, cos(phi(r))) with k = sin(phi) / r [BC eq 2-3 for every model]. The
     renderer samples k and cos(phi) from CameraModel::pixelToRay on a grid of radii 1/64 px
@@ -116,8 +92,7 @@ class RadialTable {
         }
         smooth_.assign(n, 0);
         for (int i = 0; i + 1 < n; ++i)
-            smooth_[i] = valid[i] && valid[i + 1] &&
-                         std::abs(cosPhi_[i + 1] - cosPhi_[i]) < 3e-4 &&
+            smooth_[i] = valid[i] && valid[i + 1] && std::abs(cosPhi_[i + 1] - cosPhi_[i]) < 3e-4 &&
                          std::abs(sinPhi[i + 1] - sinPhi[i]) < 3e-4;
     }
 

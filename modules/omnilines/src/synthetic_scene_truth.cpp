@@ -52,7 +52,12 @@ void RenderParams::write(FileStorage& fs) const {
     fs << "supersampling" << supersampling << "adaptive" << static_cast<int>(adaptive)
        << "max_elevation_deg" << maxElevationDegrees << "image_circle_radius" << imageCircleRadius
        << "noise_sigma" << noiseSigma << "blur_sigma" << blurSigma << "noise_seed"
-       << static_cast<double>(noiseSeed) << "truth_step_px" << truthStepPixels;
+       << static_cast<double>(noiseSeed) << "truth_step_px" << truthStepPixels << "rim_band"
+       << static_cast<int>(rimBand) << "rim_band_width" << rimBandWidth << "rim_band_softness"
+       << rimBandSoftness << "rim_band_intensity" << rimBandIntensity << "reflection"
+       << static_cast<int>(reflection) << "reflection_radius" << reflectionRadius
+       << "reflection_intensity" << reflectionIntensity << "halo_width" << haloWidth
+       << "halo_intensity" << haloIntensity;
 }
 
 void RenderParams::read(const FileNode& node) {
@@ -69,6 +74,15 @@ void RenderParams::read(const FileNode& node) {
     blurSigma = get("blur_sigma", blurSigma);
     noiseSeed = static_cast<uint64>(get("noise_seed", static_cast<double>(noiseSeed)));
     truthStepPixels = get("truth_step_px", truthStepPixels);
+    rimBand = get("rim_band", rimBand ? 1 : 0) != 0;
+    rimBandWidth = get("rim_band_width", rimBandWidth);
+    rimBandSoftness = get("rim_band_softness", rimBandSoftness);
+    rimBandIntensity = get("rim_band_intensity", rimBandIntensity);
+    reflection = get("reflection", reflection ? 1 : 0) != 0;
+    reflectionRadius = get("reflection_radius", reflectionRadius);
+    reflectionIntensity = get("reflection_intensity", reflectionIntensity);
+    haloWidth = get("halo_width", haloWidth);
+    haloIntensity = get("halo_intensity", haloIntensity);
 }
 
 std::vector<int> SyntheticImage::longCurvedLines(double minLengthPixels,
@@ -105,6 +119,13 @@ void writeSyntheticTruth(FileStorage& fs, const SyntheticImage& t) {
            << "chord_deviation" << l.chordDeviation << "label" << l.label << "}";
     }
     fs << "]";
+    fs << "distractors"
+       << "[";
+    for (const SyntheticDistractor& d : t.distractors)
+        fs << "{"
+           << "label" << d.label << "face" << d.face << "index" << d.index << "radius" << d.radius
+           << "image_length" << d.imageLength << "}";
+    fs << "]";
 }
 
 SyntheticImage readSyntheticTruth(const FileNode& node) {
@@ -136,6 +157,23 @@ SyntheticImage readSyntheticTruth(const FileNode& node) {
         const FileNode label = l["label"];
         if (label.isString()) s.label = label.string();
         t.lines.push_back(s);
+    }
+    const FileNode distractors = node["distractors"];  // absent in older files
+    if (!distractors.empty() && !distractors.isNone()) {
+        if (!distractors.isSeq())
+            CV_Error(Error::StsParseError, "synthetic truth: 'distractors' must be a sequence");
+        for (const FileNode& d : distractors) {
+            SyntheticDistractor x;
+            const FileNode label = d["label"];
+            if (!label.isString())
+                CV_Error(Error::StsParseError, "synthetic truth: a distractor without a label");
+            x.label = label.string();
+            x.face = static_cast<int>(readNumber(d, "face"));
+            x.index = static_cast<int>(readNumber(d, "index"));
+            x.radius = readNumber(d, "radius");
+            x.imageLength = readNumber(d, "image_length");
+            t.distractors.push_back(x);
+        }
     }
     return t;
 }

@@ -23,14 +23,51 @@ struct CV_EXPORTS_W_SIMPLE ScenePatch {
     CV_PROP_RW std::string label;     //!< what it is ("door", "band", "light", ...)
 };
 
+/** @brief A filled ellipse (or circle) painted on a face: a curved distractor (a stain, a sign,
+a round lamp) whose outline is no line-image. Its points (a, b) satisfy
+(q_x / semiAxes.width)^2 + (q_y / semiAxes.height)^2 < 1, q = Rot(-angle) ((a, b) - center). */
+struct CV_EXPORTS_W_SIMPLE SceneEllipse {
+    CV_WRAP SceneEllipse() {}
+    CV_PROP_RW Point2d center;                 //!< in face coordinates (a, b), metres
+    CV_PROP_RW Size2d semiAxes;                //!< along the rotated a and b directions, metres
+    CV_PROP_RW double angleDegrees = 0;        //!< rotation from the a axis toward the b axis
+    CV_PROP_RW double intensity = 0;           //!< grey level, 0..255
+    CV_PROP_RW std::string label = "ellipse";  //!< "circle" or "ellipse"
+};
+
+/** @brief A cable painted on a face: a band of half-width @p halfWidth about the smooth curve
+s = base - hang(t) + amplitude sin(2 pi (t - start) / wavelength + phase), t in [start, end],
+with round caps at both ends. t is the face coordinate @p along (0: a, 1: b), s the other one;
+hang(t) is the catenary hanging by @p sag below the chord between (start, base) and (end, base):
+hang(t) = c (cosh(L / 2c) - cosh((t - m) / c)), m the middle, L = end - start, c such that
+hang(m) = sag. The band is |s - curve(t)| < halfWidth sqrt(1 + curve'(t)^2) (normal width about
+2 halfWidth where the curve turns slowly against it), plus the discs of radius halfWidth about the
+two ends. */
+struct CV_EXPORTS_W_SIMPLE SceneCable {
+    CV_WRAP SceneCable() {}
+    CV_PROP_RW int along = 0;            //!< 0: the cable runs along a; 1: along b
+    CV_PROP_RW double start = 0;         //!< first value of the along coordinate, metres
+    CV_PROP_RW double end = 0;           //!< last value (> start), metres
+    CV_PROP_RW double base = 0;          //!< across coordinate of both ends of the chord, metres
+    CV_PROP_RW double sag = 0;           //!< catenary sag at the middle, metres (0: no hanging)
+    CV_PROP_RW double amplitude = 0;     //!< sinusoid amplitude, metres (0: none)
+    CV_PROP_RW double wavelength = 1;    //!< sinusoid wavelength, metres
+    CV_PROP_RW double phase = 0;         //!< sinusoid phase, radians
+    CV_PROP_RW double halfWidth = 0.01;  //!< metres
+    CV_PROP_RW double intensity = 0;     //!< grey level, 0..255
+    CV_PROP_RW std::string label = "cable";
+};
+
 /** @brief One face of the closed, axis-aligned scene box, with piecewise-constant intensity.
 
 The face lies in the world plane X[axis] = offset. Its face coordinates (a, b) are the two other
 world coordinates in increasing axis order: (y, z) for axis 0, (x, z) for axis 1, (x, y) for
-axis 2. The intensity at (a, b) is that of the last patch containing it; outside every patch it
-is a checkerboard of @p intensity (cells with i + j even) and @p tileIntensity (odd) when
-tileSize is positive, with cell (i, j) = floor(((a, b) - tileOrigin) / tileSize), and the plain
-@p intensity otherwise.
+axis 2. The intensity at (a, b) is that of the last cable containing it, else of the last ellipse
+containing it, else of the last patch containing it; outside every patch it is a checkerboard of
+@p intensity (cells with i + j even) and @p tileIntensity (odd) when tileSize is positive, with
+cell (i, j) = floor(((a, b) - tileOrigin) / tileSize), and the plain @p intensity otherwise.
+Ellipses and cables are the curved distractors (Scene::addCurvedDistractors()): their outlines
+are boundaries between intensities that are not straight lines.
 */
 struct CV_EXPORTS_W_SIMPLE SceneFace {
     CV_WRAP SceneFace() {}
@@ -42,7 +79,9 @@ struct CV_EXPORTS_W_SIMPLE SceneFace {
     CV_PROP_RW Point2d tileOrigin;          //!< a corner of cell (0, 0)
     CV_PROP_RW double tileIntensity = 128;  //!< grey level of the odd checkerboard cells
     CV_PROP_RW std::string label;           //!< "floor", "ceiling", "left_wall", ...
-    CV_PROP_RW std::vector<ScenePatch> patches;  //!< painted on top, later ones on top
+    CV_PROP_RW std::vector<ScenePatch> patches;     //!< painted on top, later ones on top
+    CV_PROP_RW std::vector<SceneEllipse> ellipses;  //!< painted over the patches
+    CV_PROP_RW std::vector<SceneCable> cables;      //!< painted over the ellipses
 
     //! Grey level at face coordinates (a, b).
     CV_WRAP double intensityAt(Point2d ab) const;
@@ -76,6 +115,33 @@ struct CV_EXPORTS_W_SIMPLE CorridorParams {
     CV_PROP_RW bool wallBands = true;      //!< a chair-rail band and a band under the ceiling
     CV_PROP_RW bool ceilingLights = true;  //!< rectangular light panels along the ceiling
     CV_PROP_RW uint64 seed = 0;            //!< 0: the canonical corridor; else seeded variation
+};
+
+/** @brief What Scene::addCurvedDistractors() paints: filled circles and ellipses of many sizes
+and contrasts, and cables, on every face.
+
+Each face of area A (square metres) gets floor(density A + u) shapes, u uniform in [0, 1), each
+a cable with probability cableShare and otherwise a circle (half of them) or an ellipse (axis
+ratio 1.3-3, any orientation). Sizes are log-uniform: radii (semi-major axes) in [minRadius,
+maxRadius]; cable half-widths in [minCableHalfWidth, maxCableHalfWidth]. On a vertical face a
+cable hangs as a catenary between two hooks at the same height (span 1.5-5 m, sag 3-25 % of the
+span); on the floor and the ceiling it snakes as a sinusoid along the longer face coordinate
+(length 2-8 m, amplitude 0.05-0.35 m, wavelength 1-4 m). Every shape lies inside its face, at
+least 1 cm from its edges, so the box edges are never covered. Its grey level differs from the
+one under its centre (before any distractor) by a contrast uniform in [minContrast, maxContrast],
+darker or lighter at random (the other way when that leaves [8, 247]). Same seed, same shapes.
+*/
+struct CV_EXPORTS_W_SIMPLE CurvedDistractorParams {
+    CV_WRAP CurvedDistractorParams() {}
+    CV_PROP_RW double density = 0.5;              //!< shapes per square metre of every face
+    CV_PROP_RW double cableShare = 0.12;          //!< probability that a shape is a cable
+    CV_PROP_RW double minRadius = 0.03;           //!< metres
+    CV_PROP_RW double maxRadius = 0.45;           //!< metres
+    CV_PROP_RW double minCableHalfWidth = 0.004;  //!< metres
+    CV_PROP_RW double maxCableHalfWidth = 0.015;  //!< metres
+    CV_PROP_RW double minContrast = 12;           //!< grey levels
+    CV_PROP_RW double maxContrast = 80;           //!< grey levels
+    CV_PROP_RW uint64 seed = 1;                   //!< seed of the shapes
 };
 
 /** @brief A closed axis-aligned box seen from inside, its six faces painted with
@@ -115,8 +181,12 @@ class CV_EXPORTS_W_SIMPLE Scene {
                          CV_OUT double& intensity) const;
     /** @brief Every straight boundary between two different intensities: patch and tile edges
         inside faces and the box edges, split where the intensities on the two sides become
-        equal and merged into maximal segments. */
+        equal (a distractor covering it) and merged into maximal segments. */
     CV_WRAP std::vector<SceneSegment> boundarySegments() const;
+    /** @brief Paints seeded curved distractors (see CurvedDistractorParams) on every face, over
+        what is there; a second call adds more.
+        @throws cv::Exception if the scene is empty or a setting is out of range. */
+    CV_WRAP void addCurvedDistractors(const CurvedDistractorParams& params);
 
   private:
     Point3d boxMin_, boxMax_;
@@ -213,6 +283,31 @@ struct CV_EXPORTS_W_SIMPLE RenderParams {
         the image lengths are measured on these polylines. */
     CV_PROP_RW double truthStepPixels = 0.5;
 
+    /** @brief What real optics add about the principal point (all off by default).
+
+        Rim band: a bright ring just inside the field-of-view circle of radius R
+        (renderFieldOfViewRadius()), over radii [R (1 - rimBandWidth), R]; over the inner
+        rimBandSoftness share of its width it fades in from the scene (smoothstep), then it is
+        the flat grey level rimBandIntensity up to R, where the field of view ends.
+
+        Reflection (for catadioptric models): the camera's own dark reflection, a disc of radius
+        Rd = reflectionRadius r_vl about the principal point at grey level reflectionIntensity
+        (its edge blurred over 2 px), surrounded by a lighter halo ring of grey level
+        haloIntensity out to Rd (1 + haloWidth), whose outer half fades into the scene.
+
+        Both are painted before the blur and the noise, on every sub-pixel sample. The scene is
+        hidden where their weight is >= 0.9 (less than a tenth of its contrast left): the ground
+        truth excludes those pixels. */
+    CV_PROP_RW bool rimBand = false;
+    CV_PROP_RW double rimBandWidth = 0.04;       //!< fraction of the field-of-view radius R
+    CV_PROP_RW double rimBandSoftness = 0.5;     //!< inner share of the band that fades in
+    CV_PROP_RW double rimBandIntensity = 235;    //!< grey level
+    CV_PROP_RW bool reflection = false;          //!< the camera's reflection and its halo
+    CV_PROP_RW double reflectionRadius = 0.15;   //!< disc radius, fraction of r_vl
+    CV_PROP_RW double reflectionIntensity = 30;  //!< grey level of the disc
+    CV_PROP_RW double haloWidth = 0.4;           //!< halo width, fraction of the disc radius
+    CV_PROP_RW double haloIntensity = 190;       //!< grey level of the halo
+
     void read(const FileNode& node);
     void write(FileStorage& fs) const;
 };
@@ -239,15 +334,36 @@ struct CV_EXPORTS_W_SIMPLE SyntheticSegment {
     CV_PROP_RW std::vector<std::vector<Point2d> > imagePolylines;
 };
 
+/** @brief Ground truth of one curved boundary that is not the image of a straight line: the
+outline of a painted distractor (SceneEllipse, SceneCable) or an edge of the optics about the
+principal point (RenderParams). A line-image a detector reports on one is a false positive. */
+struct CV_EXPORTS_W_SIMPLE SyntheticDistractor {
+    /** "circle", "ellipse", "cable" (painted); "rim" (the inner edge of the rim band, at the middle
+        of its fade), "fov" (the field-of-view circle, whenever it is bounded), "reflection" (the
+        edge of the dark disc), "halo" (the middle of the halo's outer fade). */
+    CV_PROP_RW std::string label;
+    CV_PROP_RW int face = -1;      //!< face index of a painted shape; -1 for the optics
+    CV_PROP_RW int index = -1;     //!< index in that face's ellipses or cables; -1 for the optics
+    CV_PROP_RW double radius = 0;  //!< optics: radius about the principal point, pixels
+    CV_PROP_RW double imageLength = 0;  //!< length of the visible outline, pixels
+    //! The visible pieces of the outline (pixel coordinates), as SyntheticSegment's.
+    CV_PROP_RW std::vector<std::vector<Point2d> > imagePolylines;
+};
+
 /** @brief A rendered image and its ground truth. */
 struct CV_EXPORTS_W_SIMPLE SyntheticImage {
     CV_PROP_RW Mat image;            //!< CV_8UC1, black outside the field of view
     CV_PROP_RW Mat fieldOfViewMask;  //!< CV_8UC1, 255 where any sub-pixel saw the scene
+    /** CV_8UC1, 255 where the scene shows: the field of view minus the pixels whose centre the
+        rim band or the reflection hides (weight >= 0.9). Equal to fieldOfViewMask without them. */
+    CV_PROP_RW Mat sceneMask;
     CV_PROP_RW CameraModel camera;
     CV_PROP_RW Size imageSize;
     CV_PROP_RW CameraPose pose;
     CV_PROP_RW RenderParams params;
     CV_PROP_RW std::vector<SyntheticSegment> lines;  //!< every visible boundary line
+    //! Every visible curved boundary that is not a line (distractors, optics).
+    CV_PROP_RW std::vector<SyntheticDistractor> distractors;
 
     /** @brief Indices of the "long, curved" ground-truth lines, those a line-image detector is
         expected to find and that carry calibration information: imageLength >= minLengthPixels
@@ -271,13 +387,92 @@ rounded to 8 bits. Rows are rendered in parallel (cv::parallel_for_); the result
 the thread count.
 
 Ground truth: for every Scene::boundarySegments() line with a visible part, its plane normal in
-the camera frame, its endpoints and the length and polylines of its visible image.
+the camera frame, its endpoints and the length and polylines of its visible image; for every
+curved distractor (SceneEllipse, SceneCable) and every optics edge with a visible part, its
+outline (SyntheticDistractor). The optics (RenderParams) are painted on the sub-pixel samples
+before the blur; where they hide the scene, no ground truth is visible.
 @throws cv::Exception if the size is empty, the pose is not a rotation, the viewpoint is not
-inside the scene box, or a setting is out of range.
+inside the scene box, a setting is out of range, a distractor is invalid, or the rim band is
+asked for with an unbounded field of view.
 */
 CV_EXPORTS_W SyntheticImage renderSyntheticImage(const CameraModel& camera, Size imageSize,
                                                  const Scene& scene, const CameraPose& pose,
                                                  const RenderParams& params = RenderParams());
+
+/** @brief Radius (pixels, about the principal point) where the field of view of a render ends:
+the image of RenderParams::maxElevationDegrees (0: the model's maxElevation()), or
+imageCircleRadius when that is smaller; +infinity when both are unbounded (para,
+stereographic without a limit). The rim band lies just inside it. */
+CV_EXPORTS_W double renderFieldOfViewRadius(const CameraModel& camera, const RenderParams& params);
+
+/** @brief Tolerances of evaluateLineImages(), the rule that decides whether a reported
+line-image is the image of a true line of the scene. */
+struct CV_EXPORTS_W_SIMPLE TruthMatchParams {
+    CV_WRAP TruthMatchParams() {}
+    //! An inlier is on a truth curve when it is this close to its visible polyline, pixels.
+    CV_PROP_RW double maxPixelDistance = 1.5;
+    //! A match needs this share of the inliers on the curves of one truth plane.
+    CV_PROP_RW double minInlierFraction = 0.8;
+    //! ...and a normal within this angle of that truth line's normal, degrees.
+    CV_PROP_RW double maxNormalAngleDegrees = 2.0;
+    //! Truth lines whose planes are this close are one line-image (a band cut by a door).
+    CV_PROP_RW double planeGroupDegrees = 0.25;
+    //! Expected lines (recall): at least this long inside the shrunk scene area, pixels...
+    CV_PROP_RW double minLengthPixels = 100;
+    //! ...with a visible piece at least this far from its chord, pixels (so curved)...
+    CV_PROP_RW double minChordDeviationPixels = 5;
+    //! ...measured on the parts farther than this from the border of sceneMask and the image.
+    CV_PROP_RW int borderMarginPixels = 8;
+    //! A match finds an expected line when min(this, half its inliers) lie on that line.
+    CV_PROP_RW int minInliersOnLine = 10;
+};
+
+//! How one reported line-image compares with the ground truth (evaluateLineImages()).
+struct CV_EXPORTS_W_SIMPLE LineImageMatch {
+    //! The truth line (index in SyntheticImage::lines) it is the image of; -1: a false positive.
+    CV_PROP_RW int line = -1;
+    //! Angle between its normal and the normal of the truth line its inliers cover most, degrees
+    //! (NaN when no inlier is on a truth line).
+    CV_PROP_RW double normalErrorDegrees = 0;
+    //! Share of its inliers on the curves of its best truth plane.
+    CV_PROP_RW double onTruthFraction = 0;
+    //! For a false positive: the distractor (index in SyntheticImage::distractors) that holds
+    //! most of its inliers (at least half), else -1.
+    CV_PROP_RW int distractor = -1;
+};
+
+//! Precision and recall of a set of reported line-images against a render's ground truth.
+struct CV_EXPORTS_W_SIMPLE TruthEvaluation {
+    CV_PROP_RW std::vector<LineImageMatch> matches;  //!< one per reported line-image
+    CV_PROP_RW int truePositives = 0;                //!< reported line-images with line >= 0
+    //! The truth lines a detector should find (long, curved, inside the shrunk scene area).
+    CV_PROP_RW std::vector<int> expectedLines;
+    //! For each expected line, 1 if a true positive has inliers on it (see TruthMatchParams).
+    CV_PROP_RW std::vector<uchar> expectedFound;
+    //! truePositives / reported; NaN when nothing was reported.
+    CV_WRAP double precision() const;
+    //! Found / expected; NaN when nothing was expected.
+    CV_WRAP double recall() const;
+};
+
+/** @brief Decides for each reported line-image (plane normal, sign free, and its inlier pixels)
+whether it is the image of a true 3D line of a render, and which expected lines were found.
+
+A reported line-image is the image of a true line when at least minInlierFraction of its inliers
+lie within maxPixelDistance of the visible curves of one truth plane (the truth lines grouped by
+planeGroupDegrees) and its normal is within maxNormalAngleDegrees of the normal of the line of
+that plane that holds most of its inliers; it is then matched to that line (when several planes
+hold enough of the inliers, short curves meeting, the one with the closest normal counts).
+Otherwise it is a false positive, attributed to a distractor when at least half of its inliers
+lie within maxPixelDistance of that distractor's outline. An expected line is found when a matched
+line-image of its plane has at least min(minInliersOnLine, half its inliers) on it.
+@param truth a render from renderSyntheticImage() (with its polylines and sceneMask).
+@throws cv::Exception if the sizes of @p normals and @p inliers differ or @p truth has no
+sceneMask (a truth read from a file). */
+CV_EXPORTS_W TruthEvaluation
+evaluateLineImages(const SyntheticImage& truth, const std::vector<Vec3d>& normals,
+                   const std::vector<std::vector<Point2f> >& inliers,
+                   const TruthMatchParams& params = TruthMatchParams());
 
 /** @brief r_vl = fraction x half of the image diagonal, the normalisation of
 @cite BermudezCameo2015 §6.1 (fraction 1: the vanishing-line image passes through the corners). */
@@ -286,9 +481,11 @@ CV_EXPORTS_W double rvlForImage(Size imageSize, double fractionOfHalfDiagonal);
 /** @brief Writes the ground truth as a FileStorage map body: model, r_vl (focal for
 perspective), principal_point, hyper_focal (hyper), image_size, pose {rotation (row-major 3x3,
 world-from-camera), position}, render (RenderParams), normal_convention, lines (a sequence of
-maps with normal, p0, p1, p0_camera, p1_camera, image_length, chord_deviation, label). */
+maps with normal, p0, p1, p0_camera, p1_camera, image_length, chord_deviation, label),
+distractors (a sequence of maps with label, face, index, radius, image_length). */
 CV_EXPORTS void writeSyntheticTruth(FileStorage& fs, const SyntheticImage& truth);
-/** @brief Reads what writeSyntheticTruth() wrote (image, mask and polylines stay empty).
+/** @brief Reads what writeSyntheticTruth() wrote (images, masks and polylines stay empty; a file
+without distractors, from before they existed, reads with none).
 @throws cv::Exception naming a missing or invalid field. */
 CV_EXPORTS SyntheticImage readSyntheticTruth(const FileNode& node);
 //! Writes the ground truth to a YAML/JSON/XML file (by extension).
