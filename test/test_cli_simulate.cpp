@@ -67,6 +67,56 @@ TEST_CASE("omnicalib simulate render writes the image and its ground truth", "[c
     CHECK(omnilines_test::listDir(dir).size() == 3u);  // no temporaries left
 }
 
+TEST_CASE("omnicalib simulate render paints distractors and optics", "[cli]") {
+    if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
+    const std::string dir = scratchDir("cli_simulate_hard");
+    const std::string png = dir + "/para.png", yaml = dir + "/para.yaml";
+    const auto r = runOmnicalib({"simulate",
+                                 "render",
+                                 "--model",
+                                 "para",
+                                 "--size",
+                                 "320x240",
+                                 "--rvl",
+                                 "100",
+                                 "--max-elevation",
+                                 "100",
+                                 "--distractors",
+                                 "0.5",
+                                 "--distractor-seed",
+                                 "7",
+                                 "--rim-band",
+                                 "--reflection",
+                                 "-o",
+                                 png,
+                                 "--truth",
+                                 yaml});
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.out.find("curved non-lines") != std::string::npos);
+    const cv::Mat img = cv::imread(png, cv::IMREAD_UNCHANGED);
+    REQUIRE(img.type() == CV_8UC1);
+    CHECK(img.at<uchar>(120, 160) < 45);  // the dark reflection at the principal point
+    const cv::omnilines::SyntheticImage t = cv::omnilines::loadSyntheticTruth(yaml);
+    CHECK(t.params.rimBand);
+    CHECK(t.params.reflection);
+    int painted = 0, optics = 0;
+    for (const auto& d : t.distractors) (d.face >= 0 ? painted : optics)++;
+    CHECK(painted > 5);
+    CHECK(optics == 4);  // reflection, halo, rim, field-of-view circle
+    // Without the new flags, the same render as before they existed: no distractors but the
+    // field-of-view circle, no optics.
+    const auto plain = runOmnicalib({"simulate", "render", "--model", "para", "--size", "320x240",
+                                     "--rvl", "100", "--max-elevation", "100", "-o",
+                                     dir + "/plain.png", "--truth", dir + "/plain.yaml"});
+    REQUIRE(plain.exitCode == 0);
+    const cv::omnilines::SyntheticImage tp = cv::omnilines::loadSyntheticTruth(dir + "/plain.yaml");
+    REQUIRE(tp.distractors.size() == 1u);
+    CHECK(tp.distractors[0].label == "fov");
+    CHECK(!tp.params.rimBand);
+    CHECK(!tp.params.reflection);
+}
+
 TEST_CASE("omnicalib simulate points writes the calibrate CSV", "[cli]") {
     if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
     const std::string dir = scratchDir("cli_simulate_points");
@@ -161,6 +211,14 @@ TEST_CASE("omnicalib simulate rejects bad input with exit 2 and leaves nothing",
          "arc"},
         {{"simulate", "sequence", "--model", "para", "--frames", "0", "-o", dir + "/seq"},
          "--frames"},
+        {with({"--model", "equiangular", "--reflection", "-o", png}), "--reflection"},
+        {with({"--model", "para", "--rim-band", "-o", png}), "--rim-band"},
+        {with({"--model", "para", "--distractors", "-1", "-o", png}), "--distractors"},
+        {with({"--model", "para", "--rim-band", "--max-elevation", "100", "--rim-width", "0", "-o",
+               png}),
+         "--rim-width"},
+        {{"simulate", "sequence", "--model", "stereographic", "--rim-band", "-o", dir + "/seq"},
+         "--rim-band"},
         {{"simulate", "sequence", "--model", "para", "-o", "/nonexistent/seq"}, "/nonexistent"},
     };
     for (const Case& c : cases) {

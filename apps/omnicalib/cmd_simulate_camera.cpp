@@ -96,6 +96,26 @@ void addSimRenderOptions(CLI::App* sub, SimRenderOptions& o, bool withPerturbati
                     "black beyond this angle from the axis, degrees (default: the model's limit)");
     sub->add_option("--circle", o.circle,
                     "black beyond this radius from the principal point, pixels (default: none)");
+    sub->add_option("--distractors", o.distractors,
+                    "curved distractors per square metre of wall, floor and ceiling: filled "
+                    "circles and ellipses of many sizes and contrasts, and cables (12 %); 0: none, "
+                    "0.5 is a busy corridor")
+        ->capture_default_str();
+    sub->add_option("--distractor-seed", o.distractorSeed, "seed of the distractors")
+        ->capture_default_str();
+    sub->add_flag(
+        "--rim-band", o.rimBand,
+        "a bright ring (grey 235) just inside the field-of-view circle, with a soft inner "
+        "edge");
+    sub->add_option("--rim-width", o.rimWidth,
+                    "width of the rim band, fraction of the field-of-view radius")
+        ->capture_default_str();
+    sub->add_flag("--reflection", o.reflection,
+                  "para and hyper: the camera's own dark reflection (grey 30) about the principal "
+                  "point, with a lighter halo (grey 190, 0.4 of its radius wide)");
+    sub->add_option("--reflection-radius", o.reflectionRadius,
+                    "radius of the reflection, fraction of r_vl")
+        ->capture_default_str();
 }
 
 RenderParams resolveRenderParams(const SimRenderOptions& o) {
@@ -107,6 +127,12 @@ RenderParams resolveRenderParams(const SimRenderOptions& o) {
     requireRange(o.blur, 0, 50, "--blur");
     requireRange(o.maxElevation, 0, 180, "--max-elevation");
     requireRange(o.circle, 0, 1e6, "--circle");
+    requireRange(o.distractors, 0, 100, "--distractors");
+    if (o.distractorSeed < 0) badInput("--distractor-seed must be >= 0");
+    if (!(std::isfinite(o.rimWidth) && o.rimWidth > 0 && o.rimWidth <= 1))
+        badInput("--rim-width must be in (0, 1]");
+    if (!(std::isfinite(o.reflectionRadius) && o.reflectionRadius > 0 && o.reflectionRadius <= 10))
+        badInput("--reflection-radius must be in (0, 10]");
     RenderParams p;
     p.supersampling = o.supersample;
     p.adaptive = o.sampling == "adaptive";
@@ -115,7 +141,19 @@ RenderParams resolveRenderParams(const SimRenderOptions& o) {
     p.maxElevationDegrees = o.maxElevation;
     p.imageCircleRadius = o.circle;
     p.noiseSeed = o.seed > 0 ? static_cast<uint64>(o.seed) : 1;
+    p.rimBand = o.rimBand;
+    p.rimBandWidth = o.rimWidth;
+    p.reflection = o.reflection;
+    p.reflectionRadius = o.reflectionRadius;
     return p;
+}
+
+void checkOpticsForCamera(const CameraModel& camera, const RenderParams& p) {
+    if (p.reflection && !camera.isCatadioptric())
+        badInput("--reflection is for catadioptric models (para, hyper), not " + camera.name());
+    if (p.rimBand && !std::isfinite(renderFieldOfViewRadius(camera, p)))
+        badInput("--rim-band needs a bounded field of view: give --max-elevation or --circle for " +
+                 camera.name());
 }
 
 int parseView(const std::string& name) {
@@ -127,7 +165,14 @@ int parseView(const std::string& name) {
 Scene simulatedCorridor(const SimRenderOptions& o) {
     CorridorParams c;
     c.seed = static_cast<uint64>(o.seed);
-    return Scene::corridor(c);
+    Scene scene = Scene::corridor(c);
+    if (o.distractors > 0) {
+        CurvedDistractorParams d;
+        d.density = o.distractors;
+        d.seed = static_cast<uint64>(o.distractorSeed);
+        scene.addCurvedDistractors(d);
+    }
+    return scene;
 }
 
 void requireTruthExtension(const std::string& path, const std::string& what) {

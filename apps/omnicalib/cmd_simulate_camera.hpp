@@ -44,6 +44,12 @@ struct SimRenderOptions {
     double blur = 0;
     double maxElevation = 0;
     double circle = 0;
+    double distractors = 0;  //!< curved distractors per square metre (0: none)
+    long long distractorSeed = 1;
+    bool rimBand = false;
+    double rimWidth = 0.04;  //!< fraction of the field-of-view radius
+    bool reflection = false;
+    double reflectionRadius = 0.15;  //!< fraction of r_vl
 };
 
 /** @p withPerturbation adds --perturb-deg/--perturb-m (single images, not sequences); the
@@ -53,8 +59,12 @@ void addSimRenderOptions(CLI::App* sub, SimRenderOptions& o, bool withPerturbati
 cv::omnilines::RenderParams resolveRenderParams(const SimRenderOptions& o);
 //! VIEW_CORRIDOR or VIEW_VERTICAL from "corridor" / "vertical".
 int parseView(const std::string& name);
-//! The corridor of --seed (0: canonical).
+//! The corridor of --seed (0: canonical), with the curved distractors of --distractors.
 cv::omnilines::Scene simulatedCorridor(const SimRenderOptions& o);
+/** CliError(EXIT_BAD_INPUT) when the optics do not fit the camera: --reflection on a model that
+    is not catadioptric, --rim-band without a bounded field of view. */
+void checkOpticsForCamera(const cv::omnilines::CameraModel& camera,
+                          const cv::omnilines::RenderParams& params);
 
 //! Checks that a truth file name ends in .yaml, .yml, .json or .xml (cv::FileStorage formats).
 void requireTruthExtension(const std::string& path, const std::string& what);

@@ -23,6 +23,7 @@ void run(const RenderOptions& o) {
     const SimCamera sc = resolveSimCamera(o.camera);
     const RenderParams params = resolveRenderParams(o.render);
     const int view = parseView(o.render.view);
+    checkOpticsForCamera(sc.camera, params);
     if (!o.truth.empty()) requireTruthExtension(o.truth, "--truth");
     requireWritable(o.output);
     if (!o.truth.empty()) requireWritable(o.truth);
@@ -68,8 +69,11 @@ void run(const RenderOptions& o) {
         std::printf(" focal %.2f px", sc.camera.hyperFocal());
     else
         std::printf(" r_vl %.2f px", sc.camera.rvl());
-    std::printf(", %zu visible lines, %zu long and curved (>= 100 px, >= 5 px from the chord)\n",
+    std::printf(", %zu visible lines, %zu long and curved (>= 100 px, >= 5 px from the chord)",
                 img.lines.size(), img.longCurvedLines().size());
+    if (!img.distractors.empty())
+        std::printf(", %zu curved non-lines (distractors, optics)", img.distractors.size());
+    std::printf("\n");
 }
 
 void setup(CLI::App& parent) {
@@ -85,9 +89,11 @@ void setup(CLI::App& parent) {
     sub->footer(
         "The corridor of [BC Fig 11] (tiled floor, banded walls, doors, ceiling lights) as an "
         "8-bit grey image: step edges between surfaces, anti-aliased by supersampling, Gaussian "
-        "noise, black outside the field of view. The ground truth holds the model, r_vl, the "
-        "principal point, the pose, and the plane normal and image length of every visible 3D "
-        "line (format: doc/simulation.md).\n"
+        "noise, black outside the field of view. Harder cases: --distractors paints curved "
+        "shapes and cables on the corridor, --rim-band and --reflection add what real optics "
+        "show about the principal point. The ground truth holds the model, r_vl, the "
+        "principal point, the pose, the plane normal and image length of every visible 3D "
+        "line, and the curved non-lines (format: doc/simulation.md).\n"
         "Example: omnicalib simulate render --model equiangular --rvl 448 -o fisheye.png "
         "--truth fisheye.yaml");
     sub->callback([o]() { run(*o); });

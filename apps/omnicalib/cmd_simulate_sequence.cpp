@@ -78,6 +78,7 @@ void run(SequenceOptions o) {
     while (o.output.size() > 1 && o.output.back() == '/') o.output.pop_back();
     const SimCamera sc = resolveSimCamera(o.camera);
     const RenderParams base = resolveRenderParams(o.render);
+    checkOpticsForCamera(sc.camera, base);
     const int view = parseView(o.render.view);
     requireRange(o.frames, 1, 100000, "--frames");
     requireRange(o.start, 0.01, 0.99, "--start");
