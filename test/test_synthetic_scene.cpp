@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "synthetic_scene_internal.hpp"
+#include "synthetic_truth_distance.hpp"
 #include "test_support.hpp"
 
 using namespace cv::omnilines;
@@ -41,46 +42,6 @@ RenderParams cleanParams() {
     p.adaptive = true;
     return p;
 }
-
-//! Distance from a point to the nearest ground-truth polyline, through a grid of segments.
-class TruthDistance {
-  public:
-    explicit TruthDistance(const SyntheticImage& img, double cell = 4.0)
-        : cell_(cell), cols_(img.imageSize.width / static_cast<int>(cell) + 3) {
-        for (const SyntheticSegment& l : img.lines)
-            for (const std::vector<cv::Point2d>& poly : l.imagePolylines)
-                for (size_t i = 1; i < poly.size(); ++i) add(poly[i - 1], poly[i]);
-    }
-
-    double operator()(cv::Point2d p) const {
-        const int cx = key(p.x), cy = key(p.y);
-        double best = 1e9;
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                const auto it = grid_.find((cy + dy) * cols_ + cx + dx);
-                if (it == grid_.end()) continue;
-                for (const auto& s : it->second) best = std::min(best, segmentDistance(p, s));
-            }
-        return best;
-    }
-
-  private:
-    typedef std::pair<cv::Point2d, cv::Point2d> Segment;
-    int key(double v) const { return static_cast<int>(std::floor(v / cell_)) + 1; }
-    void add(cv::Point2d a, cv::Point2d b) {
-        const cv::Point2d m = 0.5 * (a + b);  // segments are <= 0.5 px long
-        grid_[key(m.y) * cols_ + key(m.x)].push_back({a, b});
-    }
-    static double segmentDistance(cv::Point2d p, const Segment& s) {
-        const cv::Point2d d = s.second - s.first;
-        const double len2 = d.dot(d);
-        const double t = len2 > 0 ? std::max(0.0, std::min(1.0, (p - s.first).dot(d) / len2)) : 0;
-        return cv::norm(p - (s.first + t * d));
-    }
-    double cell_;
-    int cols_;
-    std::map<int, std::vector<Segment> > grid_;
-};
 
 }  // namespace
 
@@ -266,7 +227,8 @@ TEST_CASE("Canny edges of renders lie within 1 px of the ground-truth curves",
             cv::Canny(img.image, edges, 40, 100);
             // Away from the field-of-view border (the only occluding contour of the box).
             cv::erode(img.fieldOfViewMask, interior, cv::Mat(), cv::Point(-1, -1), 3);
-            const TruthDistance distance(img);
+            omnilines_test::TruthDistance distance(img.imageSize);
+            distance.addLines(img);
             int total = 0, near = 0;
             for (int v = 2; v < kSize.height - 2; ++v)
                 for (int u = 2; u < kSize.width - 2; ++u) {
