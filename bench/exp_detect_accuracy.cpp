@@ -12,7 +12,6 @@
 // the plots, with tools/detect_accuracy.sh.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "exp_detect_common.hpp"
 
@@ -32,29 +31,6 @@ struct Row {
     double rvlTrue, rvl, rvlMedian, ms;
     bool refined;
 };
-
-std::vector<int> parseSolvers(const std::string& list) {
-    std::vector<int> out;
-    std::stringstream ss(list);
-    std::string s;
-    while (std::getline(ss, s, ',')) {
-        if (s == "3pt")
-            out.push_back(SOLVER_3PT);
-        else if (s == "2pt")
-            out.push_back(SOLVER_2PT_FIRST);
-        else if (s == "2pt2")
-            out.push_back(SOLVER_2PT_SECOND);
-        else {
-            std::fprintf(stderr, "unknown solver '%s'\n", s.c_str());
-            std::exit(2);
-        }
-    }
-    return out;
-}
-
-const char* solverName(int s) {
-    return s == SOLVER_3PT ? "3pt" : s == SOLVER_2PT_FIRST ? "2pt" : "2pt2";
-}
 
 //! The render of one setting: perturbed pose, field of view 210 deg (ortho: its 180 deg).
 SyntheticImage renderSetting(int model, double fraction, int view, int image, double* hf) {
@@ -168,17 +144,13 @@ int main(int argc, char** argv) {
                     double hf = 0;
                     const SyntheticImage truth = renderSetting(model, fraction, view, image, &hf);
                     for (int solver : solvers) {
-                        LineImageDetector::Params p;
-                        p.solver = solver;
-                        p.hyperFocal = hf;
-                        const cv::Ptr<LineImageDetector> det = LineImageDetector::create(p);
-                        DetectionResult res;
-                        const double t0 = nowMs();
-                        det->detect(truth.image, model, kPrincipalPoint, res);
-                        Row r{model,        solver,     view,
-                              image,        fraction,   evaluate(truth, res),
-                              truth.rvl(),  res.rvl,    res.rvlMedian,
-                              nowMs() - t0, res.refined};
+                        double ms = 0;
+                        const DetectionResult res =
+                            detectTimed(truth.image, model, kPrincipalPoint, solver, hf, &ms);
+                        Row r{model,       solver,     view,
+                              image,       fraction,   evaluate(truth, res),
+                              truth.rvl(), res.rvl,    res.rvlMedian,
+                              ms,          res.refined};
                         std::fprintf(csv,
                                      "%s,%s,%s,%.2f,%d,%.3f,%.4f,%.4f,%d,%.6f,%d,%d,%.4f,%d,%d,"
                                      "%d,%.1f\n",

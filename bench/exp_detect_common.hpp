@@ -12,6 +12,7 @@
 #include <opencv2/omnilines/line_image_detector.hpp>
 #include <opencv2/omnilines/synthetic_scene.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -259,6 +260,50 @@ class Args {
   private:
     std::map<std::string, std::string> values_;
 };
+
+//! "3pt,2pt,2pt2" as MinimalSolverType values; exits with code 2 on an unknown name.
+inline std::vector<int> parseSolvers(const std::string& list) {
+    std::vector<int> out;
+    std::stringstream ss(list);
+    std::string s;
+    while (std::getline(ss, s, ',')) {
+        if (s == "3pt")
+            out.push_back(SOLVER_3PT);
+        else if (s == "2pt")
+            out.push_back(SOLVER_2PT_FIRST);
+        else if (s == "2pt2")
+            out.push_back(SOLVER_2PT_SECOND);
+        else {
+            std::fprintf(stderr, "unknown solver '%s' (3pt, 2pt, 2pt2)\n", s.c_str());
+            std::exit(2);
+        }
+    }
+    if (out.empty()) {
+        std::fprintf(stderr, "--solvers names no solver\n");
+        std::exit(2);
+    }
+    return out;
+}
+
+//! The short name of a MinimalSolverType, as parseSolvers() reads it.
+inline const char* solverName(int s) {
+    return s == SOLVER_3PT ? "3pt" : s == SOLVER_2PT_FIRST ? "2pt" : "2pt2";
+}
+
+//! LineImageDetector with default settings but the solver and the hyper focal, principal point
+//! given; the time it took in @p ms.
+inline DetectionResult detectTimed(const cv::Mat& image, int model, cv::Point2d principalPoint,
+                                   int solver, double hyperFocal, double* ms) {
+    LineImageDetector::Params p;
+    p.solver = solver;
+    p.hyperFocal = hyperFocal;
+    const cv::Ptr<LineImageDetector> det = LineImageDetector::create(p);
+    DetectionResult res;
+    const double t0 = nowMs();
+    det->detect(image, model, principalPoint, res);
+    *ms = nowMs() - t0;
+    return res;
+}
 
 //! The detection models of the experiments, in the order of the tables.
 inline std::vector<int> detectionModels() {
