@@ -220,6 +220,9 @@ TEST_CASE("distractor outlines in the ground truth are where the render has edge
                 }
         CHECK(checked > 300);
         CHECK(matched >= 0.85 * checked);
+        WARN("view " << view << ": " << 100.0 * onTruth / total
+                     << " % of the edge pixels on a line or an outline, "
+                     << 100.0 * matched / checked << " % of the outline points next to an edge");
     }
 }
 
