@@ -13,28 +13,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-//! The patches and the checkerboard of a face (no distractors); see FacePainter::regionAt.
-double baseRegionAt(const SceneFace& f, int faceIndex, Point2d ab, int64_t& region) {
-    for (int i = static_cast<int>(f.patches.size()) - 1; i >= 0; --i) {
-        const Rect2d& r = f.patches[i].area;
-        if (ab.x >= r.x && ab.x < r.x + r.width && ab.y >= r.y && ab.y < r.y + r.height) {
-            region = static_cast<int64_t>(faceIndex) | (static_cast<int64_t>(i + 1) << 3);
-            return f.patches[i].intensity;
-        }
-    }
-    if (f.tileSize.width > 0 && f.tileSize.height > 0) {
-        const int64_t ci =
-            static_cast<int64_t>(std::floor((ab.x - f.tileOrigin.x) / f.tileSize.width));
-        const int64_t cj =
-            static_cast<int64_t>(std::floor((ab.y - f.tileOrigin.y) / f.tileSize.height));
-        region =
-            static_cast<int64_t>(faceIndex) | ((ci & 0xFFFFFF) << 16) | ((cj & 0xFFFFFF) << 40);
-        return ((ci + cj) & 1) ? f.tileIntensity : f.intensity;
-    }
-    region = faceIndex;
-    return f.intensity;
-}
-
 bool finite(std::initializer_list<double> values) {
     for (double v : values)
         if (!std::isfinite(v)) return false;
@@ -179,6 +157,32 @@ Point2d CableShape::toFace(double t, double s) const {
     return c_.along == 0 ? Point2d(t, s) : Point2d(s, t);
 }
 
+void CableShape::coverBoxes(double step, std::vector<Rect2d>& out) const {
+    // On [t - h/2, t + h/2] the band lies within thickness of a curve that moves at most
+    // max|slope| h/2 from curve(t); h <= halfWidth keeps the slope's own change negligible, and
+    // the margins (10 %, half a width) cover it.
+    const double w = c_.halfWidth;
+    const double h = std::min(step, w);
+    const int n = std::max(1, static_cast<int>(std::ceil((c_.end - c_.start) / h)));
+    const double dt = (c_.end - c_.start) / n;
+    for (int i = 0; i < n; ++i) {
+        const double t0 = c_.start + i * dt, t1 = t0 + dt, tm = 0.5 * (t0 + t1);
+        double thick = 0, slopeMax = 0;
+        for (double t : {t0, tm, t1}) {
+            thick = std::max(thick, thickness(t));
+            slopeMax = std::max(slopeMax, std::abs(slope(t)));
+        }
+        const double pad = 1.1 * (thick + slopeMax * dt / 2) + 0.5 * w;
+        const double m = curve(tm);
+        const Rect2d local(t0 - 0.5 * w, m - pad, dt + w, 2 * pad);
+        out.push_back(c_.along == 0 ? local : Rect2d(local.y, local.x, local.height, local.width));
+    }
+    for (double e : {c_.start, c_.end}) {
+        const Point2d centre = toFace(e, curve(e));
+        out.push_back(Rect2d(centre.x - 1.5 * w, centre.y - 1.5 * w, 3 * w, 3 * w));
+    }
+}
+
 bool CableShape::contains(Point2d ab) const {
     if (!(ab.x >= bounds_.x && ab.x <= bounds_.x + bounds_.width && ab.y >= bounds_.y &&
           ab.y <= bounds_.y + bounds_.height))
@@ -251,22 +255,31 @@ FacePainter::FacePainter(const SceneFace& face, bool indexed) : face_(&face) {
     if (!indexed_) return;
     const Rect2d& ext = face.extent;
     cell_ = std::max({0.25, ext.width / 512, ext.height / 512});
+    invCell_ = 1 / cell_;
     cols_ = std::max(1, static_cast<int>(std::ceil(ext.width / cell_)));
     rows_ = std::max(1, static_cast<int>(std::ceil(ext.height / cell_)));
-    cells_.assign(static_cast<size_t>(cols_) * rows_, std::vector<int>());
-    const auto clampCol = [&](double a) {
-        return std::min(cols_ - 1, std::max(0, static_cast<int>(std::floor((a - ext.x) / cell_))));
-    };
-    const auto clampRow = [&](double b) {
-        return std::min(rows_ - 1, std::max(0, static_cast<int>(std::floor((b - ext.y) / cell_))));
-    };
+    // Each shape in the cells its bounding box meets; a cable, whose box is mostly empty, only in
+    // the cells its band meets. Filled per cell first, then packed (offsets and indices).
+    std::vector<std::vector<int> > cells(static_cast<size_t>(cols_) * rows_);
+    const int ne = static_cast<int>(ellipses_.size());
+    std::vector<Rect2d> boxes;
     for (int d = 0; d < n; ++d) {
-        const Rect2d& b = d < static_cast<int>(ellipses_.size())
-                              ? ellipses_[d].bounds()
-                              : cables_[d - ellipses_.size()].bounds();
-        for (int j = clampRow(b.y); j <= clampRow(b.y + b.height); ++j)
-            for (int i = clampCol(b.x); i <= clampCol(b.x + b.width); ++i)
-                cells_[static_cast<size_t>(j) * cols_ + i].push_back(d);
+        boxes.clear();
+        if (d < ne)
+            boxes.push_back(ellipses_[d].bounds());
+        else
+            cables_[d - ne].coverBoxes(0.25 * cell_, boxes);
+        for (const Rect2d& b : boxes)
+            for (int j = cellRow(b.y); j <= cellRow(b.y + b.height); ++j)
+                for (int i = cellCol(b.x); i <= cellCol(b.x + b.width); ++i) {
+                    std::vector<int>& c = cells[static_cast<size_t>(j) * cols_ + i];
+                    if (c.empty() || c.back() != d) c.push_back(d);
+                }
+    }
+    cellStart_.assign(1, 0);
+    for (const std::vector<int>& c : cells) {
+        cellItems_.insert(cellItems_.end(), c.begin(), c.end());
+        cellStart_.push_back(static_cast<int>(cellItems_.size()));
     }
 }
 
@@ -283,29 +296,20 @@ int FacePainter::topDistractor(Point2d ab, const int* begin, const int* end) con
     return -1;
 }
 
-double FacePainter::regionAt(int faceIndex, Point2d ab, int64_t& region) const {
-    if (hasDistractors()) {
-        const int* begin = all_.data();
-        const int* end = begin + all_.size();
-        if (indexed_) {
-            const Rect2d& ext = face_->extent;
-            const int i = std::min(
-                cols_ - 1, std::max(0, static_cast<int>(std::floor((ab.x - ext.x) / cell_))));
-            const int j = std::min(
-                rows_ - 1, std::max(0, static_cast<int>(std::floor((ab.y - ext.y) / cell_))));
-            const std::vector<int>& c = cells_[static_cast<size_t>(j) * cols_ + i];
-            begin = c.data();
-            end = begin + c.size();
-        }
-        const int d = topDistractor(ab, begin, end);
-        if (d >= 0) {
-            region = static_cast<int64_t>(faceIndex) | (static_cast<int64_t>(d + 1) << 3) |
-                     (static_cast<int64_t>(1) << 62);
-            const int ne = static_cast<int>(ellipses_.size());
-            return d < ne ? ellipses_[d].ellipse().intensity : cables_[d - ne].cable().intensity;
-        }
+int FacePainter::distractorAt(Point2d ab, double& intensity) const {
+    const int* begin = all_.data();
+    const int* end = begin + all_.size();
+    if (indexed_) {
+        const size_t cell = static_cast<size_t>(cellRow(ab.y)) * cols_ + cellCol(ab.x);
+        begin = cellItems_.data() + cellStart_[cell];
+        end = cellItems_.data() + cellStart_[cell + 1];
     }
-    return baseRegionAt(*face_, faceIndex, ab, region);
+    const int d = topDistractor(ab, begin, end);
+    if (d >= 0) {
+        const int ne = static_cast<int>(ellipses_.size());
+        intensity = d < ne ? ellipses_[d].ellipse().intensity : cables_[d - ne].cable().intensity;
+    }
+    return d;
 }
 
 void FacePainter::distractorCrossings(int fixed, double value, double lo, double hi,

@@ -4,6 +4,8 @@
 #ifndef OMNILINES_SRC_SYNTHETIC_SCENE_PAINTER_HPP
 #define OMNILINES_SRC_SYNTHETIC_SCENE_PAINTER_HPP
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +14,28 @@
 namespace cv {
 namespace omnilines {
 namespace scene_detail {
+
+//! The patches and the checkerboard of a face (no distractors); see FacePainter::regionAt.
+inline double baseRegionAt(const SceneFace& f, int faceIndex, Point2d ab, int64_t& region) {
+    for (int i = static_cast<int>(f.patches.size()) - 1; i >= 0; --i) {
+        const Rect2d& r = f.patches[i].area;
+        if (ab.x >= r.x && ab.x < r.x + r.width && ab.y >= r.y && ab.y < r.y + r.height) {
+            region = static_cast<int64_t>(faceIndex) | (static_cast<int64_t>(i + 1) << 3);
+            return f.patches[i].intensity;
+        }
+    }
+    if (f.tileSize.width > 0 && f.tileSize.height > 0) {
+        const int64_t ci =
+            static_cast<int64_t>(std::floor((ab.x - f.tileOrigin.x) / f.tileSize.width));
+        const int64_t cj =
+            static_cast<int64_t>(std::floor((ab.y - f.tileOrigin.y) / f.tileSize.height));
+        region =
+            static_cast<int64_t>(faceIndex) | ((ci & 0xFFFFFF) << 16) | ((cj & 0xFFFFFF) << 40);
+        return ((ci + cj) & 1) ? f.tileIntensity : f.intensity;
+    }
+    region = faceIndex;
+    return f.intensity;
+}
 
 //! A SceneEllipse with its rotation and bounds computed once.
 class EllipseShape {
@@ -49,6 +73,9 @@ class CableShape {
                    std::vector<double>& out) const;
     //! Face coordinates of the cable coordinates (t, s).
     Point2d toFace(double t, double s) const;
+    /** Small boxes (face coordinates) that together hold the whole cable, pieces of the band
+        about @p step long along it and the caps: what the renderer's grid files it under. */
+    void coverBoxes(double step, std::vector<Rect2d>& out) const;
     const Rect2d& bounds() const { return bounds_; }
     const SceneCable& cable() const { return c_; }
 
@@ -69,7 +96,18 @@ class FacePainter {
         none) and checkerboard cell packed into 64 bits; a distractor d (ellipses first, then
         cables) has id face | (d + 1) << 3 | 1 << 62. Two samples with the same id see the same
         constant-intensity region. */
-    double regionAt(int faceIndex, Point2d ab, int64_t& region) const;
+    double regionAt(int faceIndex, Point2d ab, int64_t& region) const {
+        if (hasDistractors()) {
+            double intensity;
+            const int d = distractorAt(ab, intensity);
+            if (d >= 0) {
+                region = static_cast<int64_t>(faceIndex) | (static_cast<int64_t>(d + 1) << 3) |
+                         (static_cast<int64_t>(1) << 62);
+                return intensity;
+            }
+        }
+        return baseRegionAt(*face_, faceIndex, ab, region);
+    }
     double intensityAt(Point2d ab) const {
         int64_t region;
         return regionAt(0, ab, region);
@@ -84,6 +122,8 @@ class FacePainter {
     const SceneFace& face() const { return *face_; }
 
   private:
+    //! The top distractor at (a, b) and its intensity, or -1.
+    int distractorAt(Point2d ab, double& intensity) const;
     //! The top distractor at (a, b) among candidates (ascending painting order), or -1.
     int topDistractor(Point2d ab, const int* begin, const int* end) const;
     bool distractorContains(int d, Point2d ab) const;
@@ -92,11 +132,20 @@ class FacePainter {
     std::vector<EllipseShape> ellipses_;
     std::vector<CableShape> cables_;
     std::vector<int> all_;  // 0..n-1, the unindexed candidate list
-    // The grid: cells of cell_ metres over the face extent, each the distractors meeting it.
+    //! The grid cell of a face coordinate, clamped to the grid (truncation is the floor there).
+    int cellCol(double a) const {
+        return std::min(cols_ - 1, std::max(0, static_cast<int>((a - face_->extent.x) * invCell_)));
+    }
+    int cellRow(double b) const {
+        return std::min(rows_ - 1, std::max(0, static_cast<int>((b - face_->extent.y) * invCell_)));
+    }
+
+    // The grid: cells of cell_ metres over the face extent, each the distractors meeting it
+    // (cell k: cellItems_[cellStart_[k] .. cellStart_[k + 1])).
     bool indexed_ = false;
-    double cell_ = 1;
+    double cell_ = 1, invCell_ = 1;
     int cols_ = 0, rows_ = 0;
-    std::vector<std::vector<int> > cells_;
+    std::vector<int> cellStart_, cellItems_;
 };
 
 }  // namespace scene_detail

@@ -101,7 +101,8 @@ struct RayContext {
     float sample(double u, double v, int64_t& region) const {
         const float g = sceneSample(u, v, region);
         if (!optics.active() || region == kOutsideRegion) return g;
-        return static_cast<float>(optics.apply(g, std::hypot(u - pp.x, v - pp.y)));
+        const double dx = u - pp.x, dy = v - pp.y;
+        return static_cast<float>(optics.apply(g, std::sqrt(dx * dx + dy * dy)));
     }
 
     /** Pixel of the unit camera-frame direction @p dir when it is imaged: inside the model's
