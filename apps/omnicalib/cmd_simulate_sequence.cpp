@@ -54,6 +54,7 @@ void run(SequenceOptions o) {
     o.output = folderPath(o.output);
     const SimCamera sc = resolveSimCamera(o.camera);
     const RenderParams base = resolveRenderParams(o.render);
+    checkOpticsForCamera(sc.camera, base);
     const int view = parseView(o.render.view);
     requireRange(o.frames, 1, 100000, "--frames");
     requireRange(o.start, 0.01, 0.99, "--start");
