@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/line_image_detector.hpp>
 #include <sstream>
 
 namespace omnicalib {
@@ -103,6 +104,29 @@ cv::Mat readImageFile(const std::string& path, int flags) {
 
 cv::Mat readGrayImage(const std::string& path) {
     return readImageFile(path, cv::IMREAD_GRAYSCALE);
+}
+
+cv::Mat readMaskFile(const std::string& path, cv::Size size, bool invert) {
+    const cv::Mat mask = readGrayImage(path);
+    if (!size.empty() && mask.size() != size)
+        badInput("--mask '" + path + "' is " + std::to_string(mask.cols) + "x" +
+                 std::to_string(mask.rows) + ", the image " + std::to_string(size.width) + "x" +
+                 std::to_string(size.height));
+    const int nonZero = cv::countNonZero(mask);
+    if (invert ? nonZero == static_cast<int>(mask.total()) : nonZero == 0)
+        badInput("--mask '" + path + "' has no valid pixel");
+    return mask;
+}
+
+int maskPolarityOption(bool invert) {
+    return invert ? cv::omnilines::MASK_ZERO_IS_VALID : cv::omnilines::MASK_POLARITY_AUTO;
+}
+
+std::string maskPolarityNote(const std::string& path, bool invert, int validAreaSource) {
+    if (invert || validAreaSource != cv::omnilines::VALID_AREA_MASK_INVERTED) return "";
+    return "note: --mask '" + path +
+           "' marks the valid area with its zero pixels (decided from the image: that side "
+           "holds the scene); --invert-mask says so explicitly";
 }
 
 std::string folderPath(const std::string& path) {

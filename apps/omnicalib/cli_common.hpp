@@ -62,6 +62,17 @@ cv::Mat readImageFile(const std::string& path, int flags);
 //! file on failure.
 cv::Mat readGrayImage(const std::string& path);
 
+/** @brief A --mask image, read as 8-bit grey and kept as it is: the detector decides its
+    polarity from the image (the valid side holds the scene) unless @p invert (--invert-mask)
+    says that its zero pixels are the valid ones (maskPolarityOption()). CliError naming the
+    file when it is unreadable, not of @p size (unless @p size is empty) or has no valid pixel. */
+cv::Mat readMaskFile(const std::string& path, cv::Size size, bool invert);
+//! LineImageDetector::Params::maskPolarity for --invert-mask (@p invert) or its absence.
+int maskPolarityOption(bool invert);
+/** @brief The stderr note when the detector took the zero pixels of a --mask as the valid ones
+    without --invert-mask ("" otherwise), so that the decision is never silent. */
+std::string maskPolarityNote(const std::string& path, bool invert, int validAreaSource);
+
 //! A folder path without its trailing slashes ("results/" -> "results"; "/" stays "/").
 std::string folderPath(const std::string& path);
 /** @brief A temporary path next to @p path (same folder, same extension, the process id in the

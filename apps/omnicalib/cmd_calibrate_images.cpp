@@ -27,6 +27,7 @@ struct CalibrateImagesOptions {
     std::string model;
     std::string principalPoint;
     std::string mask;
+    bool invertMask = false;
     double hyperFocal = 0;
     bool hyperFocalGiven = false;
     int seed = 1;
@@ -81,6 +82,7 @@ void writeCalibration(cv::FileStorage& fs, const MultiImageCalibration& c,
     DetectionProvenance prov;
     prov.solver = "3pt";
     prov.seed = seed;
+    prov.jointResult = true;
     writeDetection(fs, joint, prov);
     fs << "images" << c.usedImages;
     fs << "input_images" << static_cast<int>(entries.size());
@@ -208,17 +210,17 @@ void run(const CalibrateImagesOptions& o) {
     }
     cv::Mat mask;
     if (!o.mask.empty()) {
-        mask = readGrayImage(o.mask);
+        mask = readMaskFile(o.mask, cv::Size(), o.invertMask);
         for (const InputEntry& e : entries)
             if (e.slot >= 0 && images[e.slot].size() != mask.size())
                 badInput("--mask '" + o.mask + "' is " + std::to_string(mask.cols) + "x" +
                          std::to_string(mask.rows) + ", '" + e.path + "' " +
                          std::to_string(images[e.slot].cols) + "x" +
                          std::to_string(images[e.slot].rows));
-        if (cv::countNonZero(mask) == 0) badInput("--mask '" + o.mask + "' has no valid pixel");
     }
     LineImageDetector::Params dp;
     dp.seed = o.seed;
+    dp.maskPolarity = maskPolarityOption(o.invertMask);
     if (model == MODEL_HYPER) dp.hyperFocal = o.hyperFocal;
     if (o.threads > 0) cv::setNumThreads(o.threads);
 
@@ -318,7 +320,13 @@ void setup(CLI::App& app) {
                     "U,V in pixels, kept fixed (default: estimated as by detect in the first "
                     "image with line-images, then refined jointly over all images; "
                     "principal_point_status tells whether it is well determined)");
-    sub->add_option("--mask", o->mask, "valid image area for every image, non-zero = valid");
+    sub->add_option("--mask", o->mask,
+                    "the valid image area of every image (default: found automatically in each: "
+                    "the lens circle or mirror rim and the camera's reflection are cut away); "
+                    "which side is valid is decided from the image unless --invert-mask");
+    sub->add_flag("--invert-mask", o->invertMask,
+                  "the mask marks the valid area in black (zero), as the .pbm masks of the "
+                  "authors' toolbox read by OpenCV do");
     CLI::Option* hyperFocal = sub->add_option(
         "--hyper-focal", o->hyperFocal, "the focal f of [BC Table 2], required for --model hyper");
     sub->add_option("--seed", o->seed, "seed of the RANSAC")->capture_default_str();

@@ -72,17 +72,6 @@ LineImageDetector::Params readParamsFile(const std::string& path) {
     return p;
 }
 
-cv::Mat readMask(const DetectOptions& o, cv::Size imageSize) {
-    cv::Mat mask = readGrayImage(o.mask);
-    if (mask.size() != imageSize)
-        badInput("--mask '" + o.mask + "' is " + std::to_string(mask.cols) + "x" +
-                 std::to_string(mask.rows) + ", the image " + std::to_string(imageSize.width) +
-                 "x" + std::to_string(imageSize.height));
-    if (o.invertMask) mask = 255 - mask;
-    if (cv::countNonZero(mask) == 0) badInput("--mask '" + o.mask + "' has no valid pixel");
-    return mask;
-}
-
 void run(const DetectOptions& o) {
     // Output paths first: they are checked before any work.
     if (!hasExtension(o.output, {"yaml", "yml", "json", "xml"}))
@@ -121,13 +110,16 @@ void run(const DetectOptions& o) {
                      std::to_string(image.cols) + "x" + std::to_string(image.rows) + " image");
     }
     cv::Mat mask;
-    if (!o.mask.empty()) mask = readMask(o, image.size());
+    if (!o.mask.empty()) mask = readMaskFile(o.mask, image.size(), o.invertMask);
+    params.maskPolarity = maskPolarityOption(o.invertMask);
 
     if (o.threads > 0) cv::setNumThreads(o.threads);
     DetectionResult result;
     DetectionChoices choices;
     detectWithChoices(params, image, mask, model, o.principalPoint.empty() ? nullptr : &pp, result,
                       choices);
+    const std::string note = maskPolarityNote(o.mask, o.invertMask, result.validArea.source);
+    if (!note.empty()) std::fprintf(stderr, "%s\n", note.c_str());
     if (!result.found()) couldNotDo("no line-image found in '" + o.image + "'");
 
     DetectionProvenance prov;

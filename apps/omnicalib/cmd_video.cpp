@@ -28,6 +28,7 @@ struct VideoOptions {
     std::string model;
     std::string principalPoint;
     std::string mask;
+    bool invertMask = false;
     double hyperFocal = 0;
     std::string solver = "3pt";
     int threads = 2;
@@ -89,6 +90,11 @@ class SequenceRunner {
         } else if (!cachedArea_.empty() && cachedArea_.size() == size) {
             mask = cachedArea_;
         }
+        // A given mask's polarity is decided from the image (or by --invert-mask); the valid
+        // area cached from an earlier frame is the detector's own, non-zero = valid.
+        params_.maskPolarity = mask.empty() || !userMask_.empty()
+                                   ? maskPolarityOption(opts_.invertMask)
+                                   : cv::omnilines::MASK_NONZERO_IS_VALID;
         if (pointFrame_ < 0) {
             // Not decided yet: this frame's detection is the estimate's.
             detector_->setParams(params_);
@@ -224,7 +230,7 @@ void run(const VideoOptions& o) {
     if (!o.summary.empty()) requireWritable(o.summary);
     if (!o.overlayVideo.empty()) requireWritable(o.overlayVideo);
     cv::Mat mask;
-    if (!o.mask.empty()) mask = readGrayImage(o.mask);
+    if (!o.mask.empty()) mask = readMaskFile(o.mask, cv::Size(), o.invertMask);
     cv::setNumThreads(o.threads);
 
     FrameSource source(o.input);
@@ -293,7 +299,13 @@ void setup(CLI::App& app) {
                     "U,V in pixels (default: estimated once, as by detect, in the first frame "
                     "with line-images, then fixed; the CSV and the summary record it and its "
                     "principal_point_status)");
-    sub->add_option("--mask", o->mask, "image of the valid area (white = valid), the frames' size");
+    sub->add_option("--mask", o->mask,
+                    "the valid area, the frames' size (default: found in the first frame with "
+                    "line-images and reused); which side is valid is decided from the image "
+                    "unless --invert-mask");
+    sub->add_flag("--invert-mask", o->invertMask,
+                  "the mask marks the valid area in black (zero), as the .pbm masks of the "
+                  "authors' toolbox read by OpenCV do");
     sub->add_option("--hyper-focal", o->hyperFocal,
                     "hyper only: the focal f of [BC Table 2], pixels");
     sub->add_option("--solver", o->solver,

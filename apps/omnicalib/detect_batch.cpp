@@ -249,11 +249,8 @@ void runDetectBatch(const DetectBatchOptions& o) {
         job.params.hyperFocal = o.hyperFocal;
     job.ppGiven = !o.principalPoint.empty();
     if (job.ppGiven) job.pp = parsePoint(o.principalPoint, "--principal-point");
-    if (!o.mask.empty()) {
-        job.mask = readGrayImage(o.mask);
-        if (o.invertMask) job.mask = 255 - job.mask;
-        if (cv::countNonZero(job.mask) == 0) badInput("--mask '" + o.mask + "' has no valid pixel");
-    }
+    if (!o.mask.empty()) job.mask = readMaskFile(o.mask, cv::Size(), o.invertMask);
+    job.params.maskPolarity = maskPolarityOption(o.invertMask);
     const std::vector<std::string> all = expandInputs(o.inputs);
     requireDistinctResultNames(all);
     std::vector<std::string> folders;

@@ -32,6 +32,36 @@ int parseSolver(const std::string& name) {
     badInput("unknown solver '" + name + "' (valid: 3pt, 2pt, 2pt2)");
 }
 
+std::string validAreaSourceName(int source) {
+    switch (source) {
+        case VALID_AREA_MASK:
+            return "mask";
+        case VALID_AREA_MASK_INVERTED:
+            return "mask_inverted";
+        default:
+            return "automatic";
+    }
+}
+
+void writeValidArea(cv::FileStorage& fs, const ValidArea& a) {
+    fs << "valid_area"
+       << "{";
+    fs << "source" << validAreaSourceName(a.source);
+    if (a.outerFound) {
+        fs << "outer_centre"
+           << "[:" << a.outerCentre.x << a.outerCentre.y << "]";
+        fs << "outer_radius" << a.outerRadius;
+    }
+    if (a.innerFound) {
+        fs << "inner_centre"
+           << "[:" << a.innerCentre.x << a.innerCentre.y << "]";
+        fs << "inner_radius" << a.innerRadius;
+    }
+    fs << "margin_px" << a.marginPx;
+    fs << "valid_fraction" << a.validFraction;
+    fs << "}";
+}
+
 void writeDetection(cv::FileStorage& fs, const DetectionResult& r,
                     const DetectionProvenance& provenance) {
     fs << "format" << kDetectionFormat;
@@ -46,8 +76,21 @@ void writeDetection(cv::FileStorage& fs, const DetectionResult& r,
     if (r.model == MODEL_HYPER) fs << "hyper_focal" << r.hyperFocal;
     fs << "native_parameter" << r.nativeParameter;
     fs << "xi" << r.xi;
+    if (!provenance.jointResult) fs << "r_vl_sigma" << r.rvlSigma;
     fs << "r_vl_median" << r.rvlMedian;
     fs << "refined" << static_cast<int>(r.refined);
+    if (r.workingScale != 1) fs << "working_scale" << r.workingScale;
+    if (!provenance.jointResult) {
+        writeValidArea(fs, r.validArea);
+        fs << "rejected"
+           << "{";
+        fs << "concentric_chains" << r.rejected.concentricChains;
+        fs << "concentric" << r.rejected.concentric;
+        fs << "curved" << r.rejected.curved;
+        fs << "too_short" << r.rejected.tooShort;
+        fs << "rvl_outliers" << r.rejected.rvlOutliers;
+        fs << "}";
+    }
     fs << "solver" << provenance.solver;
     fs << "seed" << provenance.seed;
     fs << "chains" << r.chainCount;

@@ -20,6 +20,9 @@ struct DetectionProvenance {
     std::string solver;         //!< "3pt", "2pt" or "2pt2"
     int seed = 1;               //!< the RANSAC seed
     bool inlierPoints = false;  //!< also store every inlier pixel of every line-image
+    //! A joint result of several images: the caller writes its own r_vl_sigma and rejected
+    //! list, and the per-image valid area and rejection counts stay in the per-image files.
+    bool jointResult = false;
 };
 
 //! The command-line name of a MinimalSolverType ("3pt", "2pt", "2pt2").
@@ -27,8 +30,14 @@ std::string solverName(int solver);
 //! The MinimalSolverType of a command-line name; CliError(EXIT_BAD_INPUT) if unknown.
 int parseSolver(const std::string& name);
 
+//! "automatic", "mask" or "mask_inverted" (a ValidAreaSource).
+std::string validAreaSourceName(int source);
+/** @brief Writes the map valid_area (source, outer/inner border circles when found, margin,
+    valid share of the image) into the current map of @p fs. */
+void writeValidArea(cv::FileStorage& fs, const cv::omnilines::ValidArea& area);
+
 /** @brief Writes @p result as the top-level map of @p fs (format, model, image_size,
-    principal_point, r_vl, hyper_focal for hyper, lines, ...). */
+    principal_point, r_vl, r_vl_sigma, hyper_focal for hyper, valid_area, rejected, lines, ...). */
 void writeDetection(cv::FileStorage& fs, const cv::omnilines::DetectionResult& result,
                     const DetectionProvenance& provenance);
 

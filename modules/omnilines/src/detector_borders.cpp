@@ -5,6 +5,7 @@
 #include "detector_borders.hpp"
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 #include <cstdint>
 #include <opencv2/imgproc.hpp>
@@ -59,15 +60,41 @@ int azimuthBin(double dx, double dy) {
     return std::min(kAzimuthBins - 1, std::max(0, a));
 }
 
+using AzimuthSet = std::bitset<kAzimuthBins>;
+
+//! cos and sin of the centre angles of the azimuth bins.
+struct AzimuthTable {
+    double c[kAzimuthBins], s[kAzimuthBins];
+    AzimuthTable() {
+        for (int a = 0; a < kAzimuthBins; ++a) {
+            const double phi = -kPi + (a + 0.5) * 2 * kPi / kAzimuthBins;
+            c[a] = std::cos(phi);
+            s[a] = std::sin(phi);
+        }
+    }
+};
+const AzimuthTable& azimuthTable() {
+    static const AzimuthTable table;
+    return table;
+}
+
 //! The azimuth bins (centre angles) whose point at radius rho about c lies inside the frame.
-std::vector<unsigned char> inFrameBins(Point2d c, double rho, Size size) {
-    std::vector<unsigned char> in(kAzimuthBins);
+AzimuthSet inFrameBins(Point2d c, double rho, Size size) {
+    const AzimuthTable& t = azimuthTable();
+    AzimuthSet in;
     for (int a = 0; a < kAzimuthBins; ++a) {
-        const double phi = -kPi + (a + 0.5) * 2 * kPi / kAzimuthBins;
-        const double x = c.x + rho * std::cos(phi), y = c.y + rho * std::sin(phi);
+        const double x = c.x + rho * t.c[a], y = c.y + rho * t.s[a];
         in[a] = x >= 1 && y >= 1 && x <= size.width - 2 && y <= size.height - 2;
     }
     return in;
+}
+
+//! Share of the in-frame azimuths of the circle (c, rho) that @p hit covers; 0 with fewer than
+//! kMinInFrameBins in the frame.
+double inFrameShare(const AzimuthSet& hit, Point2d c, double rho, Size size) {
+    const AzimuthSet in = inFrameBins(c, rho, size);
+    const size_t n = in.count();
+    return n >= static_cast<size_t>(kMinInFrameBins) ? double((hit & in).count()) / n : 0.0;
 }
 
 /** Candidate radii about c: where radial-gradient edge pixels cover at least kMinCoverage of the
@@ -77,28 +104,22 @@ std::vector<double> candidateRadii(const std::vector<EdgePixel>& px, Point2d c, 
         std::hypot(std::max(c.x, size.width - c.x), std::max(c.y, size.height - c.y));
     const double binW = 0.5;
     const int nb = static_cast<int>(maxR / binW) + 2;
-    std::vector<std::vector<unsigned char> > bits(nb, std::vector<unsigned char>(kAzimuthBins, 0));
+    std::vector<AzimuthSet> bits(nb);
     for (const EdgePixel& p : px) {
         const double dx = p.x - c.x, dy = p.y - c.y, r = std::hypot(dx, dy);
         if (r < 3) continue;
         if (std::abs(p.gx * dx + p.gy * dy) < kRadialCos * r) continue;
         const int b = static_cast<int>(r / binW + 0.5);
-        if (b < nb) bits[b][azimuthBin(dx, dy)] = 1;
+        if (b < nb) bits[b].set(azimuthBin(dx, dy));
     }
     std::vector<double> coverage(nb, 0);
     const int half = 3;  // +-1.5 px
-    std::vector<unsigned char> any(kAzimuthBins);
     for (int b = half; b + half < nb; ++b) {
-        std::fill(any.begin(), any.end(), 0);
-        for (int k = b - half; k <= b + half; ++k)
-            for (int a = 0; a < kAzimuthBins; ++a) any[a] |= bits[k][a];
-        const std::vector<unsigned char> in = inFrameBins(c, b * binW, size);
-        int inCount = 0, covered = 0;
-        for (int a = 0; a < kAzimuthBins; ++a) {
-            inCount += in[a];
-            covered += in[a] && any[a];
-        }
-        if (inCount >= kMinInFrameBins) coverage[b] = double(covered) / inCount;
+        AzimuthSet any;
+        for (int k = b - half; k <= b + half; ++k) any |= bits[k];
+        // Fewer hits than the coverage needs of a full circle: not worth the in-frame count.
+        if (any.count() < kMinCoverage * kMinInFrameBins) continue;
+        coverage[b] = inFrameShare(any, c, b * binW, size);
     }
     std::vector<double> radii;
     const int window = 8;  // 4 px
@@ -146,7 +167,7 @@ bool fitCircle(const std::vector<EdgePixel>& px, Point2d& c, double& rho) {
 //! Coverage and polarity of the circle: edge pixels within 1.5 px with a gradient along its
 //! normal, as a share of the in-frame azimuths; 0 when fewer than kMinInFrameBins are in frame.
 void measureCircle(const std::vector<EdgePixel>& px, Size size, BorderCircle& circle) {
-    std::vector<unsigned char> hit(kAzimuthBins, 0);
+    AzimuthSet hit;
     int brighterInside = 0, darkerInside = 0;
     for (const EdgePixel& p : px) {
         const double dx = p.x - circle.centre.x, dy = p.y - circle.centre.y;
@@ -154,16 +175,10 @@ void measureCircle(const std::vector<EdgePixel>& px, Size size, BorderCircle& ci
         if (r < 1 || std::abs(r - circle.radius) > 1.5) continue;
         const double along = p.gx * dx + p.gy * dy;
         if (std::abs(along) < kRadialCos * r) continue;
-        hit[azimuthBin(dx, dy)] = 1;
+        hit.set(azimuthBin(dx, dy));
         (along < 0 ? brighterInside : darkerInside) += 1;
     }
-    const std::vector<unsigned char> in = inFrameBins(circle.centre, circle.radius, size);
-    int inCount = 0, covered = 0;
-    for (int a = 0; a < kAzimuthBins; ++a) {
-        inCount += in[a];
-        covered += in[a] && hit[a];
-    }
-    circle.coverage = inCount >= kMinInFrameBins ? double(covered) / inCount : 0;
+    circle.coverage = inFrameShare(hit, circle.centre, circle.radius, size);
     circle.polarity = brighterInside >= darkerInside ? 1 : -1;
 }
 
@@ -172,7 +187,7 @@ void measureCircle(const std::vector<EdgePixel>& px, Size size, BorderCircle& ci
 void measureTexture(const std::vector<EdgePixel>& px, Size size, BorderCircle& circle) {
     const double rho = circle.radius;
     const double d = 2 + 0.015 * rho, w = std::max(5.0, 0.04 * rho);
-    std::vector<unsigned char> out(kAzimuthBins, 0), in(kAzimuthBins, 0);
+    AzimuthSet out, in;
     for (const EdgePixel& p : px) {
         const double dx = p.x - circle.centre.x, dy = p.y - circle.centre.y;
         const double r = std::hypot(dx, dy);
@@ -180,19 +195,10 @@ void measureTexture(const std::vector<EdgePixel>& px, Size size, BorderCircle& c
         const bool inside = r < rho - d && r > rho - d - w;
         if (!outside && !inside) continue;
         if (std::abs(p.gx * dx + p.gy * dy) >= kTextureCos * r) continue;  // circular
-        (outside ? out : in)[azimuthBin(dx, dy)] = 1;
+        (outside ? out : in).set(azimuthBin(dx, dy));
     }
-    auto share = [&](const std::vector<unsigned char>& hit, double radius) {
-        const std::vector<unsigned char> frame = inFrameBins(circle.centre, radius, size);
-        int n = 0, h = 0;
-        for (int a = 0; a < kAzimuthBins; ++a) {
-            n += frame[a];
-            h += frame[a] && hit[a];
-        }
-        return n > 0 ? double(h) / n : 0.0;
-    };
-    circle.textureOutside = share(out, rho + d + 0.5 * w);
-    circle.textureInside = share(in, std::max(1.0, rho - d - 0.5 * w));
+    circle.textureOutside = inFrameShare(out, circle.centre, rho + d + 0.5 * w, size);
+    circle.textureInside = inFrameShare(in, circle.centre, std::max(1.0, rho - d - 0.5 * w), size);
 }
 
 /** The outermost circle of the edges about @p c: per azimuth bin, the farthest edge pixel
@@ -275,18 +281,12 @@ bool envelopeCircle(const std::vector<EdgePixel>& px, Size size, Point2d c, doub
     }
     // Support: the share of the circle's in-frame azimuths with an inlier sample.
     const double tol = 1.5 + 0.005 * bestR;
-    std::vector<unsigned char> hit(kAzimuthBins, 0);
+    AzimuthSet hit;
     for (const Point2d& q : samples) {
         const Point2d d = q - bestC;
-        if (std::abs(norm(d) - bestR) < tol) hit[azimuthBin(d.x, d.y)] = 1;
+        if (std::abs(norm(d) - bestR) < tol) hit.set(azimuthBin(d.x, d.y));
     }
-    const std::vector<unsigned char> in = inFrameBins(bestC, bestR, size);
-    int inCount = 0, covered = 0;
-    for (int a = 0; a < kAzimuthBins; ++a) {
-        inCount += in[a];
-        covered += in[a] && hit[a];
-    }
-    if (inCount < kMinInFrameBins || covered < 0.3 * inCount) return false;
+    if (inFrameShare(hit, bestC, bestR, size) < 0.3) return false;
     out.centre = bestC;
     out.radius = bestR;
     return true;

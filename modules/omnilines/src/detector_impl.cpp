@@ -44,7 +44,7 @@ void toGray8(const Mat& in, Mat& out) {
 }
 
 //! The refinement uses at most this many line-images.
-const size_t kMaxCalibrationLines = 32;
+const size_t kMaxCalibrationLines = 16;
 //! The joint refinement stays within this relative distance of the consensus at least.
 const double kRefineWindow = 0.03;
 //! Pieces of at least this many points take part in the joining of stage 5.
@@ -163,6 +163,7 @@ void LineImageDetectorImpl::finishLines(const ModelEval& m, double R, Point2d pp
             ++used;
         }
         d.residual = used ? std::sqrt(sq / used) : 0;
+
         d.extentDegrees = extentDegrees(rays, n);
         Vec3d own = n;
         d.rvl = fitLineRvl(m, chains_.x.data(), chains_.y.data(), l.inliers, pp, R / 1.5, R * 1.5,
@@ -254,6 +255,8 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     // Rejections are counted once per candidate: at the final extraction, which sees every
     // chain again, or here when there is none.
     RejectionCounts stage1Rejected;
+    stage("curved");
+    markCurvedLines(chains_, ModelEval(model, result.hyperFocal), 0, pp, pieceParams, 0, stage1_);
     countRejected(stage1_, stage1Rejected);
     if (!params_.reextract) {
         result.rejected.concentric += stage1Rejected.concentric;
@@ -276,11 +279,12 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     };
     // The pieces of one 3D line joined at the provisional r_vl, then the votes again.
     if (params_.mergePieces) {
+        stage("join");
         joinPieces(chains_, m, vote().rvl, lo, hi, pp, params_, stage1_);
         dropShortLines(chains_, m, pp, params_, stage1_);
         if (stage1_.empty()) return stage(nullptr);
-        stage("join");
     }
+    stage("votes");
     const RvlConsensus consensus = vote();
     result.rvlMedian = consensus.rvl;
     result.rvlSigma = consensus.sigma;
@@ -341,6 +345,8 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
         ransacCalibrated(chains_, all, m, R, pp, params_, final_);
         countRejected(final_, result.rejected);
         if (params_.mergePieces) mergePieces(chains_, m, R, pp, params_, final_);
+        markCurvedLines(chains_, m, R, pp, params_, consensus.tau / consensus.rvl, final_);
+        countRejected(final_, result.rejected);
     } else {
         final_ = calib;
     }

@@ -157,6 +157,13 @@ void coveredArc(const PointRays& rays, const Vec3d& n, double& start, double& wi
 //! Share of the valid points of @p rays within @p threshold (first-order distance) of n.
 double fitShare(const PointRays& rays, const Vec3d& n, double threshold);
 
+/** @brief How systematically the points of @p rays (in chain order) miss the line-image n.
+    The signed first-order distances e_i along the chain are fitted by a cubic in the normalised
+    position t in [-1, 1]: @p amplitude is the RMS of that cubic (pixels), the shape a curve
+    leaves when it is not the line-image (a cable, the outline of a lamp); @p noise is the
+    RMS of the rest (pixels), the edge noise. Both 0 with fewer than 8 valid points. */
+void residualStructure(const PointRays& rays, const Vec3d& n, double& amplitude, double& noise);
+
 /** @brief The normal minimising sum (d_i / |grad d_i|)^2 over the valid points of @p rays at a
     fixed r_vl [BC eq 11], solved as a weighted eigenproblem and re-weighted @p iterations times
     starting from @p normal (from unit weights when @p normal is zero). n_z >= 0 on return.
@@ -193,6 +200,22 @@ struct ChainLine {
 inline bool isConcentricPlane(const Vec3d& n, double tiltDegrees) {
     return std::abs(n[2]) >= norm(n) * std::cos(tiltDegrees * models::kPi / 180);
 }
+
+/** True when the points @p inliers (chain order) miss the line-image (R, n) systematically: the
+    cubic part of their signed residuals (residualStructure()) exceeds @p maxAmplitudePx and
+    three times what their edge noise alone would leave. */
+bool misfitsLineImage(const ModelEval& model, double R, const Vec3d& n, const EdgeChains& chains,
+                      const std::vector<int>& inliers, Point2d principalPoint,
+                      double maxAmplitudePx);
+
+/** @brief Marks CANDIDATE_CURVED the accepted @p lines that misfit their line-image
+    (misfitsLineImage() with params.maxSystematicResidualPx): at @p R, or at each line's own
+    r_vl when @p R is 0. At a common @p R a line is kept when its own r_vl, within
+    3 @p rvlScatter (relative) of R, fits it without a systematic residual: a real line of a
+    lens that is not an ideal model (detector_curved.cpp). */
+void markCurvedLines(const EdgeChains& chains, const ModelEval& model, double R,
+                     Point2d principalPoint, const LineImageDetector::Params& params,
+                     double rvlScatter, std::vector<ChainLine>& lines);
 
 /** Moves the candidates that are not CANDIDATE_ACCEPTED out of @p lines, counting them into
     @p counts. */

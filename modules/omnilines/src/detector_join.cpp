@@ -24,6 +24,9 @@ const double kMaxOverlapDeg = 1.0;
 //! along its great circle (degrees): with three free parameters any two distant arcs fit one
 //! curve, and such a union would vote with the precision of a long arc it does not have.
 const double kMaxGapDeg = 25.0;
+//! Before the joint fit, a candidate must have this share of its points within this multiple of
+//! the threshold of the seed's line-image at the provisional r_vl (a wrong R0 bends it).
+const double kPrecheckShare = 0.5, kPrecheckFactor = 4.0;
 //! The union's RMS residual may exceed the pieces' pooled RMS by this factor and offset (px).
 const double kRmsFactor = 1.25, kRmsOffsetPx = 0.05;
 
@@ -107,24 +110,28 @@ void joinPieces(const EdgeChains& chains, const ModelEval& model, double R0, dou
         pieces[s].group = static_cast<int>(out.size());
         std::vector<int> members{s};
         ChainLine joined = lines[s];
+        bool ownRvlStale = false;
         for (int t : order) {
             if (pieces[t].group >= 0) continue;
-            bool near = false, beside = false;
+            // Near a member's plane, continuing one within the largest gap, beside none.
+            bool near = false, beside = false, close = false;
             for (int m : members) {
+                const double o =
+                    overlap(pieces[m].start, pieces[m].width, pieces[t].start, pieces[t].width);
                 near = near || std::abs(pieces[m].normalAtR0.dot(pieces[t].normalAtR0)) >= cosGate;
-                beside = beside || overlap(pieces[m].start, pieces[m].width, pieces[t].start,
-                                           pieces[t].width) > maxOverlap;
+                beside = beside || o > maxOverlap;
+                close = close || o >= -maxGap;
             }
-            if (!near || beside) continue;
+            if (!near || beside || !close) continue;
+            // A cheap look first: most candidates miss the seed's curve at R0 by far.
+            computeRays(model, R0, x, y, lines[t].inliers, pp, rays);
+            if (fitShare(rays, pieces[s].normalAtR0, kPrecheckFactor * params.thresholdPx) <
+                kPrecheckShare)
+                continue;
             // The union with its own r_vl and normal; every member must still fit it.
             std::vector<int> pts = joined.inliers;
             pts.insert(pts.end(), lines[t].inliers.begin(), lines[t].inliers.end());
             std::sort(pts.begin(), pts.end());
-            Vec3d n = joined.normal;
-            const double R = fitLineRvl(model, x, y, pts, pp, std::max(rvlLo, R0 / 1.5),
-                                        std::min(rvlHi, R0 * 1.5), n);
-            computeRays(model, R, x, y, pts, pp, rays);
-            if (largestInnerGap(rays, n) > maxGap) continue;
             // The pooled RMS of the pieces on their own fits, point-weighted.
             double pooled = 0, count = 0;
             for (size_t k = 0; k <= members.size(); ++k) {
@@ -134,21 +141,44 @@ void joinPieces(const EdgeChains& chains, const ModelEval& model, double R0, dou
                 count += np;
             }
             pooled = std::sqrt(pooled / count);
-            if (rmsResidual(rays, n) > kRmsFactor * pooled + kRmsOffsetPx) continue;
-            bool allFit = true;
-            for (size_t k = 0; k <= members.size() && allFit; ++k) {
-                const std::vector<int>& own =
-                    k < members.size() ? lines[members[k]].inliers : lines[t].inliers;
-                computeRays(model, R, x, y, own, pp, rays);
-                allFit = fitShare(rays, n, params.thresholdPx) >= kFitShare;
+            const auto unionFits = [&](double R, const Vec3d& n) {
+                computeRays(model, R, x, y, pts, pp, rays);
+                if (largestInnerGap(rays, n) > maxGap) return false;
+                if (rmsResidual(rays, n) > kRmsFactor * pooled + kRmsOffsetPx) return false;
+                for (size_t k = 0; k <= members.size(); ++k) {
+                    const std::vector<int>& own =
+                        k < members.size() ? lines[members[k]].inliers : lines[t].inliers;
+                    computeRays(model, R, x, y, own, pp, rays);
+                    if (fitShare(rays, n, params.thresholdPx) < kFitShare) return false;
+                }
+                return true;
+            };
+            // First at the group's own r_vl with only the normal refitted (cheap, and enough
+            // where the r_vl is right); then with the r_vl free as well.
+            double R = joined.rvl;
+            Vec3d n = joined.normal;
+            computeRays(model, R, x, y, pts, pp, rays);
+            bool fits = fitNormal(rays, 2, n) && unionFits(R, n);
+            bool refitted = false;
+            if (!fits) {
+                n = joined.normal;
+                R = fitLineRvl(model, x, y, pts, pp, std::max(rvlLo, R0 / 1.5),
+                               std::min(rvlHi, R0 * 1.5), n, 128);
+                fits = unionFits(R, n);
+                refitted = true;
             }
-            if (!allFit) continue;
+            if (!fits) continue;
             pieces[t].group = pieces[s].group;
             members.push_back(t);
             joined.inliers.swap(pts);
             joined.normal = n;
             joined.rvl = R;
+            ownRvlStale = !refitted;
         }
+        // The group's own r_vl, once, when joins at a fixed r_vl left it unrefined.
+        if (ownRvlStale)
+            joined.rvl = fitLineRvl(model, x, y, joined.inliers, pp, std::max(rvlLo, R0 / 1.5),
+                                    std::min(rvlHi, R0 * 1.5), joined.normal, 128);
         out.push_back(std::move(joined));
     }
     lines.swap(out);

@@ -310,10 +310,10 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
     };
     // The weights of the scatter come from the normal: a second search with the normal of the
     // first one's minimum, in a narrower interval, removes the bias of a poor starting normal.
-    double R = std::exp(brentMinimum(cost, std::log(lo), std::log(hi), 1e-6));
+    double R = std::exp(brentMinimum(cost, std::log(lo), std::log(hi), 1e-4));
     computeRays(model, R, x, y, sub, pp, rays);
     if (!fitNormal(rays, 2, n)) return R;
-    const double lo2 = std::max(lo, R / 1.1), hi2 = std::min(hi, R * 1.1);
+    const double lo2 = std::max(lo, R / 1.02), hi2 = std::min(hi, R * 1.02);
     if (hi2 > lo2) {
         R = std::exp(brentMinimum(cost, std::log(lo2), std::log(hi2), 1e-6));
         computeRays(model, R, x, y, sub, pp, rays);
@@ -371,6 +371,40 @@ double fitShare(const PointRays& rays, const Vec3d& n, double threshold) {
         in += approximateDistance(rays, i, n) < threshold;
     }
     return all ? double(in) / all : 0;
+}
+
+void residualStructure(const PointRays& rays, const Vec3d& n, double& amplitude, double& noise) {
+    amplitude = noise = 0;
+    std::vector<double> e;
+    for (size_t i = 0; i < rays.ax.size(); ++i) {
+        if (!rays.valid[i]) continue;
+        const double d = n[0] * rays.ax[i] + n[1] * rays.ay[i] + n[2] * rays.az[i];
+        const double gx = n[0] - n[2] * rays.k[i] * rays.ax[i];
+        const double gy = n[1] - n[2] * rays.k[i] * rays.ay[i];
+        const double g = std::sqrt(gx * gx + gy * gy);
+        e.push_back(g > 0 ? d / g : 0);
+    }
+    const size_t m = e.size();
+    if (m < 8) return;
+    // Least squares of e on 1, t, t^2, t^3 (Legendre-like conditioning from t in [-1, 1]).
+    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d b = Eigen::Vector4d::Zero();
+    for (size_t i = 0; i < m; ++i) {
+        const double t = 2.0 * i / (m - 1) - 1;
+        const Eigen::Vector4d p(1, t, t * t, t * t * t);
+        A += p * p.transpose();
+        b += p * e[i];
+    }
+    const Eigen::Vector4d c = A.ldlt().solve(b);
+    double fit = 0, rest = 0;
+    for (size_t i = 0; i < m; ++i) {
+        const double t = 2.0 * i / (m - 1) - 1;
+        const double f = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+        fit += f * f;
+        rest += (e[i] - f) * (e[i] - f);
+    }
+    amplitude = std::sqrt(fit / m);
+    noise = std::sqrt(rest / m);
 }
 
 uint64_t chainSeed(int seed, int index) {

@@ -24,6 +24,7 @@ void forEachField(P& p, F&& f) {
     f("findBorders", p.findBorders);
     f("rejectConcentricChains", p.rejectConcentricChains);
     f("concentricTiltDegrees", p.concentricTiltDegrees);
+    f("maxSystematicResidualPx", p.maxSystematicResidualPx);
     f("kappaFraction", p.kappaFraction);
     f("solver", p.solver);
     f("hyperFocal", p.hyperFocal);
@@ -112,6 +113,8 @@ void LineImageDetector::Params::validate() const {
     require(
         finite(concentricTiltDegrees) && concentricTiltDegrees >= 0 && concentricTiltDegrees < 90,
         "concentricTiltDegrees", "in [0, 90)");
+    require(finite(maxSystematicResidualPx) && maxSystematicResidualPx >= 0,
+            "maxSystematicResidualPx", ">= 0");
     require(finite(kappaFraction) && kappaFraction > 0 && kappaFraction <= 1, "kappaFraction",
             "in (0, 1]");
     require(solver == SOLVER_3PT || solver == SOLVER_2PT_FIRST || solver == SOLVER_2PT_SECOND,

@@ -21,6 +21,12 @@ const int kMaxGap = 4;
 const int kScoredPoints = 160;
 //! RANSAC success probability used for the adaptive number of attempts.
 const double kConfidence = 0.995;
+//! A candidate that this share of the scored points votes for ends a chain's attempts.
+const double kNearlyAll = 0.95;
+//! A continuation shorter than this (samples) never makes a run a curved contour.
+const int kMinContinuation = 8;
+//! Share of a continuation that leaves the line-image when the contour is curved.
+const double kCurvedShare = 0.3;
 
 /** The longest run of flagged samples along the chain order, gaps of at most kMaxGap samples
     allowed: a line-image is a contiguous piece of its chain. */
@@ -206,6 +212,59 @@ bool acceptRun(int b, const LineImageDetector::Params& params, Scratch& s, Vec3d
     return extentDegrees(s.rays, n) >= params.minExtentDegrees;
 }
 
+/** The chain's unclaimed samples that continue the run on either side (consecutive, gaps of at
+    most kMaxGap samples), at most @p maxEach on each side. */
+void continuation(const std::vector<int>& remaining, const std::vector<int>& run, int maxEach,
+                  std::vector<int>& out) {
+    out.clear();
+    if (run.empty()) return;
+    const auto first = std::lower_bound(remaining.begin(), remaining.end(), run.front());
+    int last = run.front(), taken = 0;
+    for (auto it = first; it != remaining.begin() && taken < maxEach;) {
+        --it;
+        if (last - *it > kMaxGap + 1) break;
+        out.push_back(*it);
+        last = *it;
+        ++taken;
+    }
+    last = run.back();
+    taken = 0;
+    for (auto it = std::upper_bound(remaining.begin(), remaining.end(), run.back());
+         it != remaining.end() && taken < maxEach; ++it) {
+        if (*it - last > kMaxGap + 1) break;
+        out.push_back(*it);
+        last = *it;
+        ++taken;
+    }
+}
+
+/** True when the run is a piece of a curved contour that only locally fits a line-image: its
+    chain (split at corners, so smooth here) continues beyond it for at least kMinContinuation
+    samples and a quarter of its length, and the best line-image of run and continuation
+    together, with its own r_vl in [R / 1.5, 1.5 R], still leaves more than kCurvedShare of the
+    continuation farther than twice the threshold. A real line cut short by the misfit of an
+    ideal model (a real lens) is followed by its continuation once r_vl is free; a cable, the
+    outline of a lamp or a ring is not. */
+bool isCurvedContour(const ModelEval& m, double R, const EdgeChains& chains, Point2d pp,
+                     const std::vector<int>& remaining, const std::vector<int>& run,
+                     double thresholdPx, Scratch& s) {
+    const int maxEach = std::max(kMinContinuation, static_cast<int>(run.size()) / 2);
+    std::vector<int>& ext = s.scored;  // free at this point of both bodies
+    continuation(remaining, run, maxEach, ext);
+    if (static_cast<int>(ext.size()) < std::max(kMinContinuation, static_cast<int>(run.size()) / 4))
+        return false;
+    std::vector<int> all = run;
+    all.insert(all.end(), ext.begin(), ext.end());
+    std::sort(all.begin(), all.end());
+    Vec3d n(0, 0, 0);
+    computeRays(m, R, chains.x.data(), chains.y.data(), all, pp, s.rays);
+    if (!fitNormal(s.rays, 2, n)) return false;
+    const double Rall =
+        fitLineRvl(m, chains.x.data(), chains.y.data(), all, pp, R / 1.5, R * 1.5, n, 96);
+    computeRays(m, Rall, chains.x.data(), chains.y.data(), ext, pp, s.rays);
+    return fitShare(s.rays, n, 2 * thresholdPx) < 1 - kCurvedShare;
+}
+
 class UncalibratedBody : public ParallelLoopBody {
   public:
     UncalibratedBody(const EdgeChains& chains, const std::vector<int>& selected, int model,
@@ -286,6 +345,9 @@ class UncalibratedBody : public ParallelLoopBody {
                         needed = std::min(needed, neededAttempts(double(votes) / s.scored.size(), k,
                                                                  params_.ransacIterations));
                         needed = std::max(needed, std::min(10, params_.ransacIterations));
+                        // Nearly every point agrees: the run's own fit below does the rest.
+                        if (votes >= kNearlyAll * static_cast<double>(s.scored.size()))
+                            needed = attempt + 1;
                     }
                 }
             }
@@ -299,18 +361,21 @@ class UncalibratedBody : public ParallelLoopBody {
             Vec3d n = best.n;
             const double R =
                 fitLineRvl(model_, chains_.x.data(), chains_.y.data(), s.run, pp_,
-                           std::max(lo_, best.R / 1.5), std::min(hi_, best.R * 1.5), n);
+                           std::max(lo_, best.R / 1.5), std::min(hi_, best.R * 1.5), n, 96);
             chainRays(model_, R, chains_, c, pp_, s);
             pixelRun(n, b, params_.thresholdPx, s);
             if (!acceptRun(b, params_, s, n)) break;
             ChainLine line;
             line.chain = c;
             line.rvl = fitLineRvl(model_, chains_.x.data(), chains_.y.data(), s.run, pp_,
-                                  std::max(lo_, R / 1.2), std::min(hi_, R * 1.2), n, 128);
+                                  std::max(lo_, R / 1.2), std::min(hi_, R * 1.2), n, 64);
             line.normal = n;
             line.inliers = s.run;
             if (isConcentricPlane(n, params_.concentricTiltDegrees))
                 line.verdict = CANDIDATE_CONCENTRIC;
+            else if (isCurvedContour(model_, line.rvl, chains_, pp_, s.remaining, s.run,
+                                     params_.thresholdPx, s))
+                line.verdict = CANDIDATE_CURVED;
             lines.push_back(line);
             removeRun(s);
         }
@@ -391,6 +456,9 @@ class CalibratedBody : public ParallelLoopBody {
             line.inliers = s.run;
             if (isConcentricPlane(n, params_.concentricTiltDegrees))
                 line.verdict = CANDIDATE_CONCENTRIC;
+            else if (isCurvedContour(model_, R_, chains_, pp_, s.remaining, s.run,
+                                     params_.thresholdPx, s))
+                line.verdict = CANDIDATE_CURVED;
             lines.push_back(line);
             removeRun(s);
         }

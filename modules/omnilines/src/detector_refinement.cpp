@@ -61,7 +61,7 @@ double residualAndGradient(const ModelEval& m, double cx, double cy, double R, c
 namespace {
 
 //! Points per line-image in the refinement: the normal needs few, r_vl gets all lines'.
-const size_t kPointsPerLine = 48;
+const size_t kPointsPerLine = 32;
 
 struct RefineLine {
     Vec3d n0, e1, e2;

@@ -174,6 +174,10 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
             are rejected: their image is (nearly) a circle about the principal point, the rim,
             the occlusion or a ring of the mirror in practice. 0 keeps them. */
         CV_PROP_RW double concentricTiltDegrees = 4;
+        /** Candidates whose residual along the arc has a systematic (cubic) part above this
+            (pixels) are curved contours that only locally fit a line-image: rejected. 0 keeps
+            them. */
+        CV_PROP_RW double maxSystematicResidualPx = 0.2;
         // Kappa selection
         CV_PROP_RW double kappaFraction = 1.0;  //!< share of accumulated kappa kept
         // RANSAC
