@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks and experiment programs: every bench_*.cpp and exp_*.cpp here is one executable.
 # They are built with the project but never run by CTest (speed is measured, never asserted).
 file(GLOB omnilines_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Speed of [BA]: CATPARB fits per second next to cv::fitEllipseDirect (and our FF, AMS) on the
 // same points (theta = 80 deg, N = 40 and N = 300), and the paracatadioptric calibration time
 // for K = 3, 6 and 12 lines (both paths). A benchmark, never a test.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Speed of LineImageDetector on 1024 x 768 images: the detection time with one and with two
 // threads, next to the time of cv::Canny on the same image in the same run (the detector's
 // thresholds, aperture 3, L1 gradient), and the time of each stage. Medians and minima over

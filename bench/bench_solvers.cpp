@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Speed of the minimal solvers [BC §4]: calls and solutions per second of every solver on every
 // model, and heap allocations per call (the detector calls the dispatchers thousands of times
 // per image; they must not allocate beyond the output vector they reuse).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Video throughput benchmark [issue: video and speed]: on the frames of a rendered corridor
 // sequence (omnicalib simulate sequence), times in the same run
 //   - decoding + cv::Canny per frame (the floor any edge-based detector pays),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the [BA] experiment programs (bench/exp_ba_*.cpp): output folder, the error
 // measures and small statistics.
 #ifndef OMNILINES_BENCH_EXP_BA_COMMON_HPP

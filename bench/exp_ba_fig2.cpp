@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // [BA Fig 2]: the five standard conic fitters (LMS, AMS, FF, GRAD, ORTHO) against noise (whole
 // ellipse, 100 points) and against occlusion (sigma = 2 px, 100 points on a partial arc).
 // Error: RMS distance from the whole true ellipse to the fitted conic (px), median and mean

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // [BA Fig 5]: calibration of a skewless camera with known aspect ratio from K = 3 lines, by
 // the closed form of [BA eq 19] and the construction of Table 1. RMS (and median) error of f_c
 // and of the image centre over the runs, for several theta and N, sigma = 0.5 .. 6 px.

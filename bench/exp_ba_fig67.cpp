@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // [BA Fig 6-7]: calibration of a general camera (r_c, f_c, s_k, c_x, c_y all unknown) by
 // Levenberg-Marquardt on [BA eq 17] started from AMS and from the skewless closed form, then
 // Table 1. A run fails when the absolute-conic image is not positive definite (or the fit breaks

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // [BA Fig 9]: AMS, FF, DLE and CATPARB fitting one line-image in a calibrated camera, theta =
 // 80 deg, N = 40, sigma = 0.5 .. 6 px. Error: RMS distance from the whole true line-image (the
 // great circle inside the 180 deg field of view, 181 samples) to the fitted conic, px; median and

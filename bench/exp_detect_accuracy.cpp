@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accuracy of LineImageDetector on rendered corridors [BC §6.1, Fig. 17-18]: for every model,
 // r_vl from 0.45 to 0.95 of the half-diagonal, both preset views (axis along the corridor,
 // axis vertical) and N randomly perturbed poses per setting, 1024 x 768, principal point given:

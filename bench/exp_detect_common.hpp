@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the detector experiments (exp_detect_*.cpp): matching detected line-images
 // to the ground truth of a rendered image, statistics, CSV output and argument parsing.
 #ifndef OMNILINES_BENCH_EXP_DETECT_COMMON_HPP

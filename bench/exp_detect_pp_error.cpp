@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Influence of the principal point error on LineImageDetector [BC §6.1, Fig. 19]: r_vl = 750 px,
 // 1024 x 768 (the paper's setting), for every model; the detector is given the true principal
 // point plus Gaussian noise of standard deviation sigma (per axis); measured: the r_vl error and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineImageDetector on the real sample images of ../shared/data/real (see its README): r_vl per
 // image and its agreement across the images of one camera, with overlays [BC §6.2, Fig. 20].
 // The principal point is coarsely estimated, as in [BC §6.2]: the centre of a circle fitted to

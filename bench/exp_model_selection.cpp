@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Model selection from the line-images (selectCameraModel): rendered 1024 x 768 corridor images of
 // every model (both views, perturbed poses), each given to selectCameraModel with the candidates
 // para (for the para/stereographic family), hyper (f = r_vl, the focal of the experiments),

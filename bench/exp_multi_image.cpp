@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Joint calibration from several images of one camera (doc/multi-image.md): for every model, a
 // rendered set of N images of one camera (different poses, same lens), the single-image r_vl
 // errors of LineImageDetector against the joint r_vl of calibrateFromImages() over all N, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The principal point from the line-images (estimatePrincipalPoint): rendered 1024 x 768 images
 // of every model with the true principal point 0-30 px off the image centre (uniform offset,
 // uniform direction); measured: the principal-point error, the r_vl error, the status, and as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accuracy of the minimal solvers [BC §4] under pixel noise, in the manner of [BC Fig 16-18]
 // but per minimal sample (before RANSAC): median r_vl error and normal error of the three-point
 // solver, the two-point first- and second-order solvers, and the equiangular second-order

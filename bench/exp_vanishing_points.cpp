@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Experiment of [BA §6, Fig 13, Table 3] on rendered images: angles between the directions of
 // parallel 3D lines, estimated from the line-images in the omnidirectional image and after
 // perspective rectification.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Project-wide warning and sanitizer flags, applied through one interface target so that
 # the module, the apps, the tests and the benchmarks are all built the same way.
 add_library(omnilines_build_flags INTERFACE)

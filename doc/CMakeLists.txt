@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # API reference: 'cmake --build build --target doc' runs Doxygen when it is installed.
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)

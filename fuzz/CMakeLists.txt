@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets (clang only): the points CSV reader, the calibration YAML readers and the
 # line-image detector on small images. tools/fuzz.sh configures, builds and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the strict calibration readers of omnicalib (--calibration of rectify /
 // export, CALIB.yaml of fit). Both take a path, so each input is written to one scratch file
 // per process. Bad input must end in CliError (exit 2); an accepted file must hold a valid

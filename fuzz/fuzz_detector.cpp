@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: LineImageDetector::detect() on small images synthesised from the input.
 // Bytes 0-1 give the width and height (8 to 64 px), byte 2 the model (any but perspective) and
 // the solver, bytes 3-4 the principal point (anywhere in the image), byte 5 whether the rest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the POINTS.csv reader of omnicalib calibrate / fit, then a conic fit of
 // every line it accepts. Bad input must end in CliError (the reader) or a status / cv::Exception
 // (the fitter), never in a crash, an out-of-range access or a non-finite accepted value.

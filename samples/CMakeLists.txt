@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Small programs that show the API. They build inside this repository and, unchanged, as a
 # separate project against an installed omnilines (find_package), which a CTest test checks.
 cmake_minimum_required(VERSION 3.16)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Sample: the seven camera models, a round trip pixel -> ray -> pixel, and a line-image.
 #include <cstdio>
 #include <opencv2/omnilines.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Sample: renders the synthetic corridor once per camera model and view, writes
 // <view>_<model>.png and <view>_<model>.yaml (ground truth) into the current folder, and a
 // montage of all of them with the model names (simulated_models.png), and one image with its

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Catch2 test suite. Every test_*.cpp file here is one Catch2 executable-part; they are linked
 # into a single runner and each TEST_CASE is registered with CTest through catch_discover_tests.
 include(Catch)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Process runner for the CLI tests: fork/exec with pipes, a deadline, and no shell.
 #include "cli_runner.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs the real omnicalib binary from tests: exit code, signal, stdout and stderr.
 #ifndef OMNILINES_TEST_CLI_RUNNER_HPP
 #define OMNILINES_TEST_CLI_RUNNER_HPP

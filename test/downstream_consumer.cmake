@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Installs the build in BUILD_DIR into WORK_DIR/prefix, then builds SAMPLES_DIR as a separate
 # project that finds the library with find_package(omnilines). Run with cmake -P.
 file(REMOVE_RECURSE ${WORK_DIR})

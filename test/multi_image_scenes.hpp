@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendered sets of images of one camera (different poses, same lens) for the multi-image tests.
 #ifndef OMNILINES_TEST_MULTI_IMAGE_SCENES_HPP
 #define OMNILINES_TEST_MULTI_IMAGE_SCENES_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Library API validation (issue 7): every public function given an invalid argument (unknown
 // enum value, non-finite or out-of-range number, empty or malformed array, null output) raises
 // cv::Exception with a message, instead of undefined behaviour or a garbage result. Under the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Camera models [BC §2, Tables 1, 2, 4, 5]: round trips, r_vl, conversions, derivatives.
 #include <catch2/catch.hpp>
 #include <cmath>

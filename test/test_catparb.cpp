@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CATPARB and DLE [BA §4, §5.4]: the constraint matrix Upsilon with the corrected third row of
 // [BA eq 22], exact recovery, and the accuracy ordering of [BA Fig 9].
 #include <catch2/catch.hpp>

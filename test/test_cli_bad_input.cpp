@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: the bad-input suite of issue 7, end to end on the real binary. Every case exits 1 or 2,
 // dies by no signal, prints at most three lines on stderr naming the input and the problem
 // (no raw exception or assertion text), and leaves no output file (nor a temporary) behind.

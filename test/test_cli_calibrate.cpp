@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib simulate para-points, calibrate and fit [BA §3-§5]: results, exit codes,
 // one-line messages naming the input, and no output file left behind on failure.
 #include <catch2/catch.hpp>

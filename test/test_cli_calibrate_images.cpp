@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib calibrate-images: a joint calibration from rendered images of one camera, with
 // an image of another camera (rejected) and a non-image file (listed) mixed in; bad input.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib detect on a rendered image: the result file, the overlay, exit codes and
 // one-line messages, and that a failed run leaves no output file (not even an older one).
 #include <algorithm>

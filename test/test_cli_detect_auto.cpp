@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib detect without --principal-point (estimated, principal_point_status) and with
 // --model auto (model_selection), and their bad input.
 #include <catch2/catch.hpp>

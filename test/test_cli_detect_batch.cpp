@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib detect on several images or a folder: one result per image, the summary CSV
 // (a non-image file is a row with its status), --jobs, --shard partitions, and bad input that
 // exits 2 with one line and writes nothing.

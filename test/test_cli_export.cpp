@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib export to cv::omnidir, cv::fisheye, Kalibr and COLMAP: the files hold what
 // the library computes, the covered field of view is reported, bad options exit 2.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The strict calibration reader of omnicalib (apps/omnicalib/calibration_yaml.cpp), through
 // omnicalib export: every missing, mistyped, non-finite or negative key exits 2 naming it, and
 // malformed files never crash.

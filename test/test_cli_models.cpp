@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib models, --help and the exit-code conventions shared by every command.
 #include <catch2/catch.hpp>
 

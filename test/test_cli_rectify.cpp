@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib rectify on a rendered image: the output equals the library's rectifyImage,
 // default sizes per view, and bad options exit 2 with one line naming the option and no output.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib simulate render / points / sequence: outputs, ground truth, bad input.
 #include <catch2/catch.hpp>
 #include <fstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib video — one CSV row per frame, bad frames never end the run or poison later
 // frames, clear errors for bad input.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Conic type and the projective geometry of conics used by [BA Table 1].
 #include <catch2/catch.hpp>
 #include <cmath>

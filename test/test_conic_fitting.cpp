@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The five standard conic fitters of [BA §2.2]: exact recovery, scale invariance through the
 // Hartley conditioning, noisy accuracy bounds and degenerate input.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Near-degenerate configurations (issue 7) the other suites do not cover: near-radial
 // line-images, near-coincident conics, K line-images of parallel 3D lines (all through the same
 // two vanishing points), very short arcs and very few points. Every fitter and the calibrator

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineImageDetector on rendered corridor images with ground truth: r_vl and normals of every
 // model, the solver choices, determinism across thread counts, the image circle, masks, bad
 // arguments, Params round trips, drawing, and the real sample images when present.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineImageDetector stages on constructed inputs with exact answers: edge chains (sub-pixel
 // positions, splitting at corners), the valid area, kappa selection, circles about the
 // principal point, the per-line fits and the derivatives of the refinement residual.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Model export (export_models.hpp): the Mei model of cv::omnidir and the Kannala-Brandt model
 // of cv::fisheye reproduce CameraModel::rayToPixel through OpenCV's own projectPoints, and the
 // Kalibr / COLMAP writers carry the numbers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Image-size study (issue 7): the same noisy scene scaled to 200, 1000, 4000 and 8000 px gives
 // the same relative accuracy (errors divided by the image size) for the conic fitters [BA §2.2],
 // CATPARB [BA §4], the paracatadioptric calibrator [BA §3] and the three-point minimal solvers

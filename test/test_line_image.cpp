@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Line-images [BC §3, Appendix A] and the point simulation of [BA §5.1].
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Degenerate input of the minimal solvers [BC §4] gives zero solutions, never NaN or a wrong
 // answer: points collinear with the principal point (radial line-images, n_z = 0), coincident
 // points, zero or straight-segment gradients, points outside the domain, non-finite values.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Gradient-based solvers [BC §4.2-4.3, eq 24-33, Appendix B]: the exact ones recover the truth
 // on noise-free data; the first- and second-order approximations have their bias measured and
 // bounded (measured values next to the bounds).

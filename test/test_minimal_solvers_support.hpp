@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers shared by the minimal-solver tests: noise-free samples of simulated line-images and
 // the comparison of a solution with the ground truth.
 #ifndef OMNILINES_TEST_MINIMAL_SOLVERS_SUPPORT_HPP

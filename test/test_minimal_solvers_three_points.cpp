@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Location-based three-point solvers [BC §4.1, eq 13-20, Table 3, Appendix C]: exact recovery
 // on noise-free data of every model, every admissible root found, spurious roots of the squared
 // equations rejected, and the re-derived polynomials pinned.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // calibrateFromDetections / calibrateFromImages: exact recovery of one r_vl (and one principal
 // point) from exact line-images of several images, rejection of an image of another camera, of
 // an empty detection and of another image size, bad input, and rendered images.

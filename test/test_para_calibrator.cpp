@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ParacatadioptricCalibrator [BA §3]: exact recovery on noise-free data on both paths and at
 // image scales 200..8000 px, the construction of Table 1 against the closed form of the
 // corrected eq. 10, accuracy under noise, and failures reported as statuses.

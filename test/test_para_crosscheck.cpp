@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cross-check of [BA] and [BC] on rendered paracatadioptric images: f_c from the
 // paracatadioptric calibration of the image's line points equals r_vl from the line-image
 // detector (for r_c = 1, s_k = 0, f_c is r_vl; DESIGN.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paracatadioptric model of [BA §2.1] (eq. 1-5), its frame relative to ours, the corrected
 // last row of [BA eq 10] with what rests on it (the system after eq. 13, eq. 14), and the
 // simulation scheme of [BA §5.1].

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The principal point from the line-images: the derivative of the residual with respect to the
 // centred point, exact recovery by refinePrincipalPoint on noise-free line-images, the
 // valid-area circle, the score, and estimatePrincipalPoint on rendered images.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rectification (rectification.hpp): view geometry, remap maps, and straight 3D lines coming
 // out straight in perspective views of rendered images.
 #include <algorithm>

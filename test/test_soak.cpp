@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Soak: 2,000 detections in one process with one LineImageDetector; the resident set size at
 // the end is within 5 % of the one after the warm-up (no leak, no unbounded cache growth).
 // Tagged [soak] and labelled "soak" in CTest: not part of the default run (ctest -L soak).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helpers that need more than a header.
 #include "test_support.hpp"
 

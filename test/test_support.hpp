@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared helpers of the test suite: the camera zoo every model test runs over.
 #ifndef OMNILINES_TEST_SUPPORT_HPP
 #define OMNILINES_TEST_SUPPORT_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendered synthetic images and their ground truth: the scene's boundary lines, the normals,
 // the image lengths, the Canny edges of the renders against the true curves, seeding, the
 // field of view, and the truth file round trip.

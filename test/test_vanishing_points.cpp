@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Vanishing directions and points (vanishing_points.hpp) [BA §6]: exact recovery from the
 // planes of parallel lines, vanishing points on both line-images (and on both conics for the
 // conic models), angles, and the directions of a rendered corridor.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds OpenCV's core, imgproc, imgcodecs and calib3d from Debian's opencv source package
 # together with modules/omnilines as an extra module (OPENCV_EXTRA_MODULES_PATH), installs it
 # into a scratch prefix, and runs a smoke test that links the in-tree opencv_omnilines.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the Debian 12 packages omnilines needs to build and test (run as root or with sudo).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libopencv-dev libeigen3-dev libnlopt-cxx-dev

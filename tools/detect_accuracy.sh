@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Reruns the accuracy experiments of doc/detector.md and draws their figures:
 #   doc/data/detect_accuracy*.csv, detect_accuracy_summary.md   (exp_detect_accuracy)
 #   doc/data/detect_pp_error.csv, detect_pp_error.md            (exp_detect_pp_error)

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Reruns the detector on the real sample images (../shared/data/real, see its README) for
 # doc/detector.md: doc/data/detect_real.csv, doc/data/detect_real.md and the overlays
 # doc/figures/real_*.jpg (512 px wide). The input images are read in place, never copied.

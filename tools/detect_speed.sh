@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Reruns the speed benchmark of doc/detector.md: detection time for 1024 x 768 images with one
 # and two threads next to cv::Canny on the same images, into doc/data/detect_speed.md.
 # Timings depend on the machine and on its load; the file records both.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds the libFuzzer targets of fuzz/ with clang (ASan + UBSan + libFuzzer) in build-fuzz/ and
 # runs each for a bounded time on a scratch copy of its committed seed corpus (fuzz/corpus/).
 #   bash tools/fuzz.sh [SECONDS_PER_TARGET]    default 60

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Reruns the model-selection experiments of doc/principal-point-and-model.md:
 #   doc/data/model_selection_given_pp.csv,     model_selection_given_pp.md     (true point given)
 #   doc/data/model_selection_estimated_pp.csv, model_selection_estimated_pp.md (point estimated)

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Reruns the multi-image experiment of doc/multi-image.md (exp_multi_image):
 #   doc/data/multi_image.csv, multi_image_images.csv, multi_image.md        (principal point true)
 #   doc/data/multi_image_pp.csv, multi_image_pp_images.csv, multi_image_pp.md

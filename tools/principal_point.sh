@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Reruns the principal-point experiments of doc/principal-point-and-model.md:
 #   doc/data/principal_point_frame.csv,  principal_point_frame.md   (full frame, r_vl 750 px)
 #   doc/data/principal_point_circle.csv, principal_point_circle.md  (image circle 370 px, r_vl 330 px)

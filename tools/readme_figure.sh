@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Regenerates the README's picture and caption numbers: the README's first command
 # (omnicalib detect on the bundled rendered sample), with its overlay written as a JPEG.
 #   bash tools/readme_figure.sh [BUILD_DIR]

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Renders the figures of doc/simulation.md with the render_corridor sample:
 #   doc/figures/simulated_models.png  one image per camera model, corridor and vertical views
 #   doc/figures/simulated_truth.png   one image with its ground-truth curves drawn on it

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Reproduces the experiments of Barreto & Araujo 2006 [BA] (Fig 2, 5, 6, 7, 9):
 # runs bench/exp_ba_* (100 runs per setting), writes doc/data/ba_*.csv and renders
 # doc/figures/ba_*.png with gnuplot.

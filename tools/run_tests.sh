@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds omnilines (warnings are errors) and runs the whole test suite with CTest.
 #   bash tools/run_tests.sh             Release build in build/
 #   bash tools/run_tests.sh --sanitize  AddressSanitizer + UndefinedBehaviorSanitizer build in build-asan/

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # One command for a fresh Debian 12 machine: installs the dependencies, builds omnilines, and
 # runs omnicalib on the bundled sample. Results go to out/.
 set -euo pipefail

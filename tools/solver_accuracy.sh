@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Reproduces the accuracy study of the minimal solvers in doc/solvers.md:
 #   doc/data/solver_accuracy_<model>.csv     bench/exp_solver_accuracy (seeded, deterministic)
 #   doc/figures/solver_accuracy_<model>.png  gnuplot: median r_vl and normal error vs pixel noise

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Regenerates the tables and figures of doc/beyond.md:
 #  * the vanishing-point experiment of [BA §6, Table 3] on rendered images
 #    (bench/exp_vanishing_points): doc/data/vp_trials.csv, vp_summary.csv, vp_table.md,

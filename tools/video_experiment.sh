@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Reproduces [BC §6.2, Fig 22b] on a rendered sequence of a moving camera with a fixed lens:
 # per-frame r_vl against the truth, its mean and spread; then measures the throughput of
 # omnicalib video and of bench_video (decode + Canny vs decode + detect, 1 and 2 threads).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # omnicalib: the command-line tool. One cmd_*.cpp per subcommand; each registers itself with
 # the command registry of command_registry.hpp, so adding a subcommand touches no other file.
 file(GLOB omnicalib_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

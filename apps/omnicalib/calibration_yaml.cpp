@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Strict reader of calibration YAML files: every key checked, every failure one message.
 #include "calibration_yaml.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The strict reader of the calibration files omnicalib commands take (--calibration).
 #ifndef OMNICALIB_CALIBRATION_YAML_HPP
 #define OMNICALIB_CALIBRATION_YAML_HPP

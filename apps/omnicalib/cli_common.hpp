@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the omnicalib subcommands: exit codes, errors, option parsing and atomic
 // output files.
 #ifndef OMNICALIB_CLI_COMMON_HPP

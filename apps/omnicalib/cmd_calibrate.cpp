@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib calibrate: paracatadioptric calibration from the points of >= 3 line-images
 // [BA §3]: joint conic fit under [BA eq 12-14], then the construction of [BA Table 1].
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib calibrate-images: one calibration (r_vl and, unless given, the principal point)
 // from several images of one camera, refined jointly over every image's line-images; images
 // that disagree are rejected and listed (cv::omnilines::calibrateFromImages).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib detect: the line-images and r_vl of one uncalibrated fisheye or catadioptric image
 // [BC §5], written as YAML (doc/file-formats.md), with an optional overlay image.
 #include <cmath>

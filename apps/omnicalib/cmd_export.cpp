@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib export: a calibration in other tools' camera models (cv::omnidir, cv::fisheye,
 // Kalibr, COLMAP), fitted over the field of view the image covers.
 #include <cmath>

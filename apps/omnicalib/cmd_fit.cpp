@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib fit: the conic of one line-image, by CATPARB or DLE given a paracatadioptric
 // calibration [BA §4, §5.4], or by a standard fitter (LMS, AMS, FF, GRAD, ORTHO) [BA §2.2].
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib models: the camera models, and conversions between r_vl and each model's own
 // parameters (with the field of view a given image radius covers).
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib rectify: perspective, cylindrical or equirectangular views of a calibrated image
 // (cv::remap with the maps of computeRectificationMaps).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Options shared by the omnicalib simulate subcommands (see cmd_simulate_camera.hpp).
 #include "cmd_simulate_camera.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Options shared by the omnicalib simulate subcommands: the camera (model, r_vl, size,
 // principal point), the rendering settings and the scene/view choice.
 #ifndef OMNICALIB_CMD_SIMULATE_CAMERA_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib simulate para-points: the simulation scheme of [BA §5.1] with a full H_c
 // (r_c, f_c, s_k, c_x, c_y), written as the POINTS.csv that calibrate and fit read.
 #include <cstdio>

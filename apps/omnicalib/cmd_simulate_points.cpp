@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib simulate points: the point sets of [BA §5.1] for any camera model (points on K
 // line-images with pixel and gradient noise), as the CSV the calibrate command reads.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib simulate render: one rendered image of the synthetic corridor for any camera model,
 // with its ground truth (model, r_vl, principal point, pose and every visible 3D line).
 #include <cstdio>

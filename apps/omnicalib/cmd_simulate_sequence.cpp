@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib simulate sequence: frames of a camera walking down the synthetic corridor with a
 // fixed lens, and the per-frame poses (YAML and CSV) and, optionally, per-frame ground truth.
 #include <sys/stat.h>

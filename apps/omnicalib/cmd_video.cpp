@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib video: per-frame line-images and r_vl over a video or an image sequence [BC §6.2].
 #include <cmath>
 #include <cstdio>

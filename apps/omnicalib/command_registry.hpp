@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Registry of omnicalib subcommands. A subcommand file defines a static CommandRegistration:
 //
 //   static int run(const MyOptions&);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib detect in batch mode: see detect_batch.hpp and doc/file-formats.md.
 #include "detect_batch.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Batch mode of omnicalib detect: several images or folders, in parallel, one detection file per
 // image in an output folder and a summary CSV (image,r_vl,lines,status); a deterministic share
 // of the list with --shard I/N for job arrays.

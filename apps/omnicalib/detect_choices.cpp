@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib detect: the principal point and the model when they are not given
 // (detect_choices.hpp).
 #include "detect_choices.hpp"

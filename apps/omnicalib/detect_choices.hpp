@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How omnicalib detect chooses what it is not given: the principal point (estimated from the
 // line-images without --principal-point) and the model (--model auto), and how it records the
 // choice in the detection file (doc/file-formats.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Detection result files: cv::FileStorage YAML of a cv::omnilines::DetectionResult.
 #include "detection_yaml.hpp"
 

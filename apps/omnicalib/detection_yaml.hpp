@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The detection result file of omnicalib (format: doc/file-formats.md): written by
 // `omnicalib detect`, and by any command that stores per-image line-images.
 #ifndef OMNICALIB_DETECTION_YAML_HPP

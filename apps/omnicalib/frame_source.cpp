@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FrameSource: a decoding thread in front of cv::VideoCapture or cv::imread.
 #include "frame_source.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frames of a video file or of an image sequence (a printf pattern such as frames/%04d.png),
 // decoded on a background thread so that decoding overlaps detection.
 #ifndef OMNICALIB_FRAME_SOURCE_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // omnicalib: line-images and self-calibration of omnidirectional cameras from the command line.
 #include <cstdio>
 #include <cstdlib>

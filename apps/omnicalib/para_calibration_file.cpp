@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reader of paracatadioptric calibrations (see para_calibration_file.hpp).
 #include "para_calibration_file.hpp"
 

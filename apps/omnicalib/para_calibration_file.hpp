@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paracatadioptric calibration files of omnicalib calibrate / fit (CALIB.yaml).
 #ifndef OMNICALIB_PARA_CALIBRATION_FILE_HPP
 #define OMNICALIB_PARA_CALIBRATION_FILE_HPP

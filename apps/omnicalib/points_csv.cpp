@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Strict POINTS.csv reader (see points_csv.hpp).
 #include "points_csv.hpp"
 

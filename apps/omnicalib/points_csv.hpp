@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The strict reader of the point files omnicalib calibrate / fit take (POINTS.csv).
 #ifndef OMNICALIB_POINTS_CSV_HPP
 #define OMNICALIB_POINTS_CSV_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Robust statistics of per-frame r_vl values.
 #include "rvl_sequence.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-frame r_vl over a sequence: the prior that narrows RANSAC on the next frame, and the
 // robust sequence estimate of the summary.
 #ifndef OMNICALIB_RVL_SEQUENCE_HPP

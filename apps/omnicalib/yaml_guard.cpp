@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // cv::FileStorage parse in a child process with a deadline (see yaml_guard.hpp).
 #include "yaml_guard.hpp"
 

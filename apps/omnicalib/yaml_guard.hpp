@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A guard against cv::FileStorage parses that never end.
 #ifndef OMNICALIB_YAML_GUARD_HPP
 #define OMNICALIB_YAML_GUARD_HPP

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # cv::omnilines: line-images and self-calibration of omnidirectional cameras.
 #
 # Two ways in:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Levenberg-Marquardt with Marquardt scaling (see barreto_levenberg_marquardt.hpp).
 #include "barreto_levenberg_marquardt.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small dense Levenberg-Marquardt solver on a manifold (x_new = plus(x, delta)), used by the
 // iterative conic fitters (GRAD, ORTHO [BA §2.2]) and the constrained multi-conic fits of
 // [BA eq 17, 20]. Marquardt's diagonal scaling; the Jacobian is analytic when given, else

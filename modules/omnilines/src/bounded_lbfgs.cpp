@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bounded L-BFGS minimisation with NLopt (bounded_lbfgs.hpp).
 #include "bounded_lbfgs.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bounded L-BFGS minimisation with NLopt, shared by the joint robust refinements of r_vl, the
 // normals and the principal point (detector, principal point, several images).
 #ifndef OMNILINES_SRC_BOUNDED_LBFGS_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CameraModel: the public face of the model registry in camera_models.hpp.
 #include "opencv2/omnilines/camera_model.hpp"
 

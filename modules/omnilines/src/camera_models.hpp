@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The seven projection models of [BC §2], one small struct each, and the registry that
 // dispatches on CameraModelType (COLMAP style).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CATPARB [BA §4] and its baseline DLE [BA §5.4, eq 25-26].
 #include "opencv2/omnilines/catparb_fitter.hpp"
 

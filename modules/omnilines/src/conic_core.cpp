@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Conic value type of [BA eq 6-7]: matrix form, evaluation, transforms, ellipse geometry.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Orthogonal distance from a point to a conic: the foot point x minimises |x - p| on F(x) = 0,
 // so x - p = -t grad F(x) / 2 (Lagrange). In the eigenframe of the quadratic part, with the
 // point at the origin, F = sum_j l_j z_j^2 + 2 k_j z_j + F0 and z_j = -t k_j / (1 + t l_j);

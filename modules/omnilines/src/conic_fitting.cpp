@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The closed-form conic fitters of [BA §2.2] (LMS, AMS, FF) and the fitConic() dispatcher.
 // Every fit runs on Hartley-conditioned points and is mapped back.
 #include <Eigen/Eigenvalues>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The conic fitters of [BA §2.2] on conditioned points, shared by fitConic(), the
 // paracatadioptric calibrator (AMS start of [BA §5.3]) and the experiments.
 #ifndef OMNILINES_SRC_CONIC_FITTING_INTERNAL_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Projective geometry of conics used by the construction of [BA Table 1]: line-conic and
 // conic-conic intersections with complex points, and the conic through complex points.
 #include <Eigen/Eigenvalues>

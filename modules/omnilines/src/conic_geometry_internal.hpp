@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Complex projective helpers behind the conic geometry of conic.hpp, shared with the
 // paracatadioptric calibrator [BA Table 1] and CATPARB [BA §4.1].
 #ifndef OMNILINES_SRC_CONIC_GEOMETRY_INTERNAL_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Data conditioning and design matrices for the conic fitters [BA §2.2].
 #include "conic_internal.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internals shared by the conic fitters [BA §2.2], the paracatadioptric calibrator [BA §3] and
 // CATPARB [BA §4]: data conditioning, the design matrix of [BA eq 8] and Eigen conversions.
 #ifndef OMNILINES_SRC_CONIC_INTERNAL_HPP

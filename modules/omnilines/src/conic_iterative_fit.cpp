@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The iterative conic fitters of [BA §2.2]: GRAD (items 4: the algebraic distance divided by
 // the gradient norm, i.e. the Sampson distance) and ORTHO (item 5: the orthogonal distance),
 // both by Levenberg-Marquardt over the unit coefficient vector, with analytic Jacobians.

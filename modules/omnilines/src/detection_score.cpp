@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // scoreDetections(): detections of one image (any models and principal points) compared on one
 // set of points, the union of their inliers, by a truncated squared distance (MSAC) plus a
 // penalty per parameter. Used to choose between starts of the principal-point estimate and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // drawDetection: an overlay of a DetectionResult: each line-image's whole curve inside the
 // field of view (thin), its inlier arc (thick), the vanishing-line circle and the principal
 // point.

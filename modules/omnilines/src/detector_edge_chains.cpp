@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Edge chains of LineImageDetector [BC §5]: Canny edges and Sobel gradients, linked into
 // connected chains ("boundaries") with a low-pass filtered gradient orientation, then split
 // where the orientation jumps ("sub-boundaries").

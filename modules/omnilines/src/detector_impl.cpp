@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineImageDetector: the pipeline of [BC §5, Fig 13] over the stages of detector_*.cpp.
 #include <algorithm>
 #include <cmath>

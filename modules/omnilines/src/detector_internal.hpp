@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internals of LineImageDetector [BC §5]: the data passed between the stages and one function
 // per stage. Each stage lives in its own detector_<stage>.cpp file.
 #ifndef OMNILINES_SRC_DETECTOR_INTERNAL_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Chain selection of LineImageDetector [BC §5]: kappa = s_size * delta_theta, where s_size is
 // the chain's size and delta_theta the angle it covers about the principal point. Chains with
 // a large kappa are long and bend around the principal point, which is what carries r_vl

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fitting one line-image to its points, shared by the RANSAC, refinement and re-extraction
 // stages of LineImageDetector: rays at a given r_vl [BC eq 10], the normal of the plane through
 // them [BC eq 11] with first-order geometric weights, and r_vl fitted to a single line-image.

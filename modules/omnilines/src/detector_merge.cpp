@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Grouping of the pieces of one line-image spread over several chains, once r_vl is known: a
 // line seen in pieces (tile edges cut at every checkerboard corner, a line behind an occluder,
 // two chains of one edge meeting at a junction) is one plane through the viewpoint. Pieces too

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineImageDetector::Params: FileStorage read/write and validation.
 #include <cmath>
 #include <type_traits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Joint refinement of r_vl, the principal point (u0, v0) and the normals of the line-images of a
 // detection: the refinement of detector_refinement.cpp with two more unknowns. The residual is
 // the first-order geometric distance e = d / |grad d| [BC eq 10, 21-22] of the centred point

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RANSAC of LineImageDetector [BC §5, Algorithm 1]: per chain, candidates from a minimal
 // solver vote with a dynamic threshold [BC Fig 15]; the best one is kept while the chain still
 // holds a line-image. Also the calibrated variant used to re-extract every chain once r_vl is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Joint refinement of r_vl and the normals of all calibration line-images [BC §5, last step]:
 // NLopt L-BFGS over R = R0 exp(u) and two local coordinates per normal, minimising a Cauchy
 // loss of the first-order geometric distance e = d / |grad d| [BC eq 10, 21-22], with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The residual of the joint refinement of LineImageDetector and its derivatives, exposed for
 // the finite-difference test.
 #ifndef OMNILINES_SRC_DETECTOR_REFINEMENT_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The valid image area of LineImageDetector [BC §5, preprocessing]. The black surround of a
 // fisheye or catadioptric image, the mirror rim and the camera's own reflection must never
 // yield line-images: the image circle is itself a circle about the principal point and would

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radial samples, minimax linear fits and the covered-range search of the model exports.
 #include <cmath>
 #include <limits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the model exports (export_mei.cpp, export_kannala_brandt.cpp): radial
 // samples of a camera, a minimax linear fit, and the search for the largest covered range.
 #ifndef OMNILINES_SRC_EXPORT_FIT_INTERNAL_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // File formats of the model exports: cv::omnidir and cv::fisheye (FileStorage), Kalibr
 // camchain YAML, COLMAP cameras.txt.
 #include <cstdio>

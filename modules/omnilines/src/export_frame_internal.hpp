@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Argument checks and the frame convention (ExportFrame) shared by the model exports.
 #ifndef OMNILINES_SRC_EXPORT_FRAME_INTERNAL_HPP
 #define OMNILINES_SRC_EXPORT_FRAME_INTERNAL_HPP

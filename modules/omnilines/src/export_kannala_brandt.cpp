@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Kannala-Brandt model of cv::fisheye fitted to a CameraModel, and the image's field of view.
 #include <cmath>
 #include <limits>

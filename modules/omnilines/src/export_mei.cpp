@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The unified (Mei) model of cv::omnidir for a CameraModel: exact for the sphere models,
 // fitted (xi, gamma, k1, k2) for the other fisheyes.
 #include <cmath>

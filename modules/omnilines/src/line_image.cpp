@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineImage: the unified line-image description of [BC §3].
 #include "opencv2/omnilines/line_image.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The two dispatchers the detector calls, and the allocation-free two-point normal.
 #include <opencv2/omnilines/minimal_solvers.hpp>
 

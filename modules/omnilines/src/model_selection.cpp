@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // selectCameraModel(): the camera model from the line-images. Every candidate family is detected
 // with its own model (and, optionally, its own principal point estimate). The candidates are then
 // compared on the same data: the inlier sets of every line-image any candidate found. Each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One calibration from several images of one camera: rejection of the images that disagree
 // (median/MAD test on their own r_vl), the joint refinement of multi_image_refinement.cpp over
 // every used image's line-images, and the two-pass pipeline from images.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Joint refinement of one r_vl (and one principal point) over several images of one camera: the
 // single-image refinement of the detector [BC §5, last step] summed over every image's
 // line-images, with a Cauchy loss of the first-order geometric distance [BC eq 10, 21-22]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The joint refinement of one r_vl (and optionally one principal point) over the line-images of
 // several images of one camera, and its curvature-based uncertainty.
 #ifndef OMNILINES_SRC_MULTI_IMAGE_REFINEMENT_HPP

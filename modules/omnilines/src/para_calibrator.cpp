@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ParacatadioptricCalibrator [BA §3]: joint line-image fit, then the construction of Table 1.
 #include <cmath>
 

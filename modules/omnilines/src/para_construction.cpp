@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The geometric construction of [BA Table 1]: from K >= 3 paracatadioptric line-images to
 // H_c. Runs on conditioned coordinates (an isotropic similarity T, which keeps H_c upper
 // triangular: H_c = T^-1 H_c').

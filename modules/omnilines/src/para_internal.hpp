@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internals of the paracatadioptric calibration [BA §3]: the construction of Table 1 and the
 // joint estimation of K line-images under [BA eq 12-14] (with the corrected eq. 10).
 #ifndef OMNILINES_SRC_PARA_INTERNAL_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Joint estimation of K paracatadioptric line-images [BA §3.3] under the conditions of
 // [BA eq 12-14]. The conditions say that all K conics lie in the set
 //   (a, beta a, gamma a, d, e, -(kappa a + 2 c_x d + 2 c_y e))

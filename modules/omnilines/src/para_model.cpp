@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paracatadioptric projection of [BA §2.1, eq 1-5] and its line-images (eq 3-4).
 //
 // Frames: [BA eq 1] uses a frame with the image y axis not mirrored; ours mirrors it

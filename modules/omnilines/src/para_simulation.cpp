@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulation scheme of [BA §5.1] with a full H_c (r_c, f_c, s_k, c_x, c_y).
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // estimatePrincipalPoint(): the principal point from the line-images. From each start (the
 // centre of the valid-area circle, the image centre), rounds of LineImageDetector::detect() and
 // refinePrincipalPoint() (detector_principal_point.cpp) until the point stops moving; the start

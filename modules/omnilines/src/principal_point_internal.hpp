@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internals of the principal-point refinement (detector_principal_point.cpp), exposed for the
 // finite-difference test.
 #ifndef OMNILINES_SRC_PRINCIPAL_POINT_INTERNAL_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // cv::remap maps from a calibrated camera to a RectifiedView, and the rectified image.
 #include "opencv2/omnilines/rectification.hpp"
 

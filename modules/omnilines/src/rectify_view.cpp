@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RectifiedView: the output geometry of the rectification (perspective, cylindrical and
 // equirectangular projections), see rectification.hpp for the formulas.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the minimal solvers (see solver_common.hpp).
 #include "solver_common.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the minimal solvers of [BC §4]: input preparation (mirror sign, scaling),
 // the admissibility test of a candidate r_vl, the fast two-ray normal of [BC eq 12], and a
 // bracketing root finder. Everything here works on a fixed number of stack values: the solvers

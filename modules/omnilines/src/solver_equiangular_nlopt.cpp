@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The equiangular three-point solver the way [BC §4.1] describes it: minimisation of the
 // plumb-line residual started from the linear approximation [BC eq 14], with NLopt. Kept as
 // the reference that solveThreePointsEquiangular() (bracketing, all roots, no allocation) is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Gradient-based solvers of [BC §4.2-4.3, Appendix B]. The line-image d = n_x x + n_y y -
 // n_z alpha(r) (working frame, solver_common.hpp) and the gradient constraint [BC eq 23]
 //     -g_y n_x + g_x n_y + n_z (alpha'(r) / r) c = 0,   c = x g_y - y g_x,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Stack polynomials and the real-root finder of solver_polynomial.hpp.
 #include "solver_polynomial.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Small dense polynomials on the stack and an all-real-roots-in-an-interval finder, for the
 // squared plumb-line equations of [BC eq 15-19, 46] (degree <= 8 in the squared unknown).
 //

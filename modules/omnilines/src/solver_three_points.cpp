@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Location-based three-point solvers of [BC §4.1]: the plumb-line constraint
 // l1 alpha(r1) + l2 alpha(r2) + l3 alpha(r3) = 0 [BC eq 13] solved for r_vl per model
 // [BC Table 3], then the normal from [BC eq 11].

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Point sets on random line-images with ground truth [BA §5.1], for any camera model.
 #include "opencv2/omnilines/synthetic_lines.hpp"
 

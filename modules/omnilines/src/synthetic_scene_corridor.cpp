@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scene::corridor: the corridor of [BC §6.1, Fig. 11] with tiles, bands, doors and lights,
 // canonical for seed 0 and varied by any other seed.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scene: the closed, painted box of the synthetic images, its ray caster and its 3D boundary
 // lines (the ground truth of renderSyntheticImage).
 #include <algorithm>

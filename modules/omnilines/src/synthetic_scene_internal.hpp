@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internals shared by the synthetic-scene files: face coordinates, the box ray caster and the
 // region ids of the adaptive supersampling.
 #ifndef OMNILINES_SRC_SYNTHETIC_SCENE_INTERNAL_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CameraPose: the preset views of the synthetic corridor, the random perturbation of
 // [BC §6.1] and the moving-camera trajectory of the video sequences.
 #include <cmath>

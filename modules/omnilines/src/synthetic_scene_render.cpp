@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // renderSyntheticImage: ray-cast, supersampled rendering of a Scene for any camera model, and
 // the ground truth of every visible boundary line.
 #include <cmath>

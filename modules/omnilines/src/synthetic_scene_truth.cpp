@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ground truth of the synthetic images: RenderParams and truth files through cv::FileStorage,
 // and the "long, curved" selection of the detector benchmarks.
 #include <cmath>

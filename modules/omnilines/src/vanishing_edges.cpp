@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Edge points near known curves and clipped perspective images of 3D segments.
 #include "vanishing_edges.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Edge measurements for the line-direction experiments and tests: Canny edge points near a
 // known curve, refined to sub-pixel along the gradient, and the image of a 3D segment in a
 // perspective view. Internal (used by test/ and bench/).

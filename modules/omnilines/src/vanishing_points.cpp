@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Vanishing directions and points from line-images, and angles between line directions
 // [BA §6, Table 3]: on the sphere, d = n1 x n2 for every central model.
 #include "opencv2/omnilines/vanishing_points.hpp"

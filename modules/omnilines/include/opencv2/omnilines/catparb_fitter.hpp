@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // This file is part of the omnilines module (cv::omnilines).
 #ifndef OPENCV_OMNILINES_CATPARB_FITTER_HPP
 #define OPENCV_OMNILINES_CATPARB_FITTER_HPP
