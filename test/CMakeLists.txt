@@ -35,3 +35,26 @@ if(NOT OMNILINES_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream_consumer.cmake)
   set_tests_properties(downstream_find_package PROPERTIES LABELS "integration" TIMEOUT 600)
 endif()
+
+# Licence: every source file starts with its SPDX line (check_spdx.cmake, over the tracked and new
+# files, so that files added later are caught); a fixture with two bad files shows it can fail.
+add_test(NAME licence_spdx_lines
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DEXCLUDE_DIR=${PROJECT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_spdx.cmake)
+set(spdx_fixture ${CMAKE_CURRENT_BINARY_DIR}/spdx_fixture)
+file(REMOVE_RECURSE ${spdx_fixture})
+file(WRITE ${spdx_fixture}/good.cpp "// SPDX-License-Identifier: Apache-2.0\nint good;\n")
+file(WRITE ${spdx_fixture}/CMakeLists.txt "# SPDX-License-Identifier: Apache-2.0\n")
+file(WRITE ${spdx_fixture}/tools/run "#!/bin/sh\n# SPDX-License-Identifier: Apache-2.0\nexit 0\n")
+file(WRITE ${spdx_fixture}/no_line.hpp "// A header without its licence line.\nint bad;\n")
+file(WRITE ${spdx_fixture}/tools/wrong_marker.sh "// SPDX-License-Identifier: Apache-2.0\n")
+file(WRITE ${spdx_fixture}/notes.md "not a source file\n")
+add_test(NAME licence_spdx_check_catches_missing
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${spdx_fixture}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_spdx.cmake)
+set_tests_properties(licence_spdx_check_catches_missing PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "no SPDX line: no_line\\.hpp\n[^\n]*no SPDX line: tools/wrong_marker\\.sh\n[^\n]*2 of 5 source files"
+  FAIL_REGULAR_EXPRESSION "no SPDX line: (good|CMakeLists|tools/run|notes)")
+set_tests_properties(licence_spdx_lines licence_spdx_check_catches_missing PROPERTIES
+                     LABELS licence)

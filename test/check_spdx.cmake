@@ -1,0 +1,91 @@
+# SPDX-License-Identifier: Apache-2.0
+# Fails when a source file of SOURCE_DIR lacks the licence line at its top:
+#   // SPDX-License-Identifier: Apache-2.0   (C and C++)
+#   # SPDX-License-Identifier: Apache-2.0    (CMake, shell, Python, pkg-config templates)
+# on the first line, or on the second after a "#!" line. In a git checkout the files are the
+# tracked ones plus the new, not ignored ones (so a file is caught before it is committed);
+# elsewhere (a source tarball, the self-test's fixture) every file under SOURCE_DIR except build
+# and output folders. EXCLUDE_DIR (optional, the build folder) is skipped in both cases.
+# Run with: cmake -DSOURCE_DIR=<dir> [-DEXCLUDE_DIR=<build dir>] -P check_spdx.cmake
+if(NOT DEFINED SOURCE_DIR)
+  message(FATAL_ERROR "check_spdx: pass -DSOURCE_DIR=<folder to check>")
+endif()
+get_filename_component(SOURCE_DIR "${SOURCE_DIR}" REALPATH)
+
+set(files "")
+find_program(GIT_EXECUTABLE git)
+if(GIT_EXECUTABLE)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} rev-parse --show-toplevel
+                  OUTPUT_VARIABLE toplevel OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE rc ERROR_QUIET)
+  if(rc EQUAL 0)
+    get_filename_component(toplevel "${toplevel}" REALPATH)
+  endif()
+  if(rc EQUAL 0 AND toplevel STREQUAL SOURCE_DIR)
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} ls-files --cached --others
+                            --exclude-standard
+                    OUTPUT_VARIABLE listing RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "check_spdx: git ls-files failed in ${SOURCE_DIR}")
+    endif()
+    string(REPLACE "\n" ";" files "${listing}")
+    set(listed_by_git TRUE)
+  endif()
+endif()
+if(NOT listed_by_git)
+  file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/*)
+  list(FILTER files EXCLUDE REGEX "^(build[^/]*|out|\\.git|\\.cache)/")
+endif()
+set(excluded_prefix "")
+if(DEFINED EXCLUDE_DIR)
+  get_filename_component(EXCLUDE_DIR "${EXCLUDE_DIR}" REALPATH)
+  file(RELATIVE_PATH excluded ${SOURCE_DIR} ${EXCLUDE_DIR})
+  if(NOT excluded STREQUAL "" AND NOT excluded MATCHES "^\\.\\.(/|$)")
+    set(excluded_prefix "${excluded}/")
+  endif()
+endif()
+
+set(cxx_regex "\\.(c|cc|cpp|cxx|h|hh|hpp|hxx)$")
+set(hash_regex "(\\.(py|sh|cmake|cmake\\.in|pc\\.in)|(^|/)CMakeLists\\.txt)$")
+set(missing "")
+set(checked 0)
+foreach(f IN LISTS files)
+  if(f STREQUAL "" OR NOT EXISTS ${SOURCE_DIR}/${f} OR IS_DIRECTORY ${SOURCE_DIR}/${f})
+    continue()  # a deleted but still tracked file, or a submodule
+  endif()
+  if(NOT excluded_prefix STREQUAL "")
+    string(FIND "${f}" "${excluded_prefix}" at)
+    if(at EQUAL 0)
+      continue()
+    endif()
+  endif()
+  get_filename_component(name ${f} NAME)
+  file(READ ${SOURCE_DIR}/${f} head LIMIT 400)
+  if(f MATCHES "${cxx_regex}")
+    set(marker "//")
+  elseif(f MATCHES "${hash_regex}")
+    set(marker "#")
+  elseif(NOT name MATCHES "\\." AND head MATCHES "^#!")
+    set(marker "#")  # a script without an extension, such as .ci/run
+  else()
+    continue()
+  endif()
+  math(EXPR checked "${checked} + 1")
+  if(NOT head MATCHES "^(#![^\n]*\n)?${marker} SPDX-License-Identifier: Apache-2\\.0\r?\n")
+    list(APPEND missing ${f})
+  endif()
+endforeach()
+
+list(LENGTH missing n)
+if(n GREATER 0)
+  foreach(f IN LISTS missing)
+    message(NOTICE "check_spdx: no SPDX line: ${f}")
+  endforeach()
+  message(NOTICE "check_spdx: ${n} of ${checked} source files lack the line "
+          "'SPDX-License-Identifier: Apache-2.0' on their first line (second after #!)")
+  message(FATAL_ERROR "check_spdx: ${n} source files without the licence line")
+endif()
+if(checked EQUAL 0)
+  message(FATAL_ERROR "check_spdx: no source file found under ${SOURCE_DIR}")
+endif()
+message(STATUS "check_spdx: all ${checked} source files carry the SPDX line")
