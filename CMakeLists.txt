@@ -20,6 +20,14 @@ option(OMNILINES_WERROR "Treat compiler warnings as errors" OFF)
 option(OMNILINES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMNILINES_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+option(OMNILINES_CCACHE "Compile through ccache when it is installed (as OpenCV's ENABLE_CCACHE)" ON)
+if(OMNILINES_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(OMNILINES_CCACHE_PROGRAM ccache)
+  if(OMNILINES_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${OMNILINES_CCACHE_PROGRAM})
+  endif()
+endif()
+
 include(cmake/OmnilinesWarnings.cmake)
 include(GNUInstallDirs)
 
@@ -28,6 +36,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 
 add_subdirectory(modules/omnilines)
+# The licence travels with binaries (Apache-2.0 section 4a), where OpenCV puts its own.
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/licenses/omnilines)
 
 if(OMNILINES_BUILD_APPS)
   find_package(CLI11 REQUIRED)

@@ -25,15 +25,38 @@ add_test(NAME soak_detection_2000_frames COMMAND omnilines_tests "[soak]"
          CONFIGURATIONS soak)
 set_tests_properties(soak_detection_2000_frames PROPERTIES LABELS soak TIMEOUT 1800)
 
-# A downstream consumer: install this build into a scratch prefix, then configure and build
-# samples/ against the installed package with find_package(omnilines), as a user would.
+# The installed package, as users meet it (test/downstream_consumer.cmake): this build installed
+# into a scratch prefix off the loader path; the installed omnicalib --version; test/consumer
+# built through find_package(omnilines) and through pkg-config, and run; samples/ built unchanged.
+set(package_test_args -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DCXX=${CMAKE_CXX_COMPILER} -DVERSION=${PROJECT_VERSION})
 if(NOT OMNILINES_SANITIZE)
-  add_test(NAME downstream_find_package
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+  if(BUILD_SHARED_LIBS)
+    set(package_kind shared)
+  else()
+    set(package_kind static)
+  endif()
+  add_test(NAME package_${package_kind}
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DLIBRARY_KIND=${package_kind}
                    -DSAMPLES_DIR=${PROJECT_SOURCE_DIR}/samples
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream_consumer.cmake)
-  set_tests_properties(downstream_find_package PROPERTIES LABELS "integration" TIMEOUT 600)
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-${package_kind}
+                   ${package_test_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream_consumer.cmake)
+  set_tests_properties(package_${package_kind} PROPERTIES LABELS "integration;package" TIMEOUT 600)
+  # The other kind, static, needs a second build of the library and omnicalib (in
+  # test/package-static-build, kept between runs): not in the default run, but in .ci/run:
+  # `ctest --test-dir build -C static -L static` (as the soak test, restricted to a configuration).
+  if(BUILD_SHARED_LIBS)
+    add_test(NAME package_static
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DSTATIC_BUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-static-build
+                     -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DWERROR=${OMNILINES_WERROR}
+                     "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-static
+                     ${package_test_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/static_package.cmake
+             CONFIGURATIONS static)
+    set_tests_properties(package_static PROPERTIES LABELS "integration;package;static"
+                         TIMEOUT 1800)
+  endif()
 endif()
 
 # Licence: every source file starts with its SPDX line (check_spdx.cmake, over the tracked and new

@@ -46,8 +46,18 @@ if(TARGET NLopt::nlopt_cxx)
 else()
   set(omnilines_nlopt NLopt::nlopt)
 endif()
-target_link_libraries(omnilines PRIVATE Eigen3::Eigen ${omnilines_nlopt}
+# Eigen is header-only and appears in no public header, so it is a build-time need only: a
+# static library's exported link interface then names NLopt, not Eigen.
+target_link_libraries(omnilines PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> ${omnilines_nlopt}
                       $<BUILD_INTERFACE:omnilines_build_flags>)
+# Installed, the library finds OpenCV and NLopt from a non-system folder (a self-built OpenCV)
+# without LD_LIBRARY_PATH, as OpenCV's own libraries do.
+set_target_properties(omnilines PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+if(BUILD_SHARED_LIBS)
+  set(omnilines_static FALSE)
+else()
+  set(omnilines_static TRUE)
+endif()
 
 include(CMakePackageConfigHelpers)
 install(TARGETS omnilines EXPORT omnilinesTargets
@@ -64,3 +74,20 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/omnilinesConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/omnilinesConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/omnilinesConfigVersion.cmake
         DESTINATION ${omnilines_cmake_dir})
+
+# pkg-config: omnilines.pc, written at install time for the prefix installed to. OpenCV is a
+# public requirement (the headers use it); a static library also needs NLopt when linking.
+string(REPLACE "NLopt::" "" omnilines_nlopt_pc ${omnilines_nlopt})
+set(omnilines_pc_requires "opencv4 >= 4.0")
+if(omnilines_static)
+  string(APPEND omnilines_pc_requires " ${omnilines_nlopt_pc}")
+endif()
+install(CODE "
+  set(OMNILINES_PC_TEMPLATE \"${PROJECT_SOURCE_DIR}/cmake/omnilines.pc.in\")
+  set(OMNILINES_PC_OUTPUT \"${CMAKE_CURRENT_BINARY_DIR}/omnilines.pc\")
+  set(OMNILINES_PC_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+  set(OMNILINES_PC_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+  set(OMNILINES_PC_VERSION \"${PROJECT_VERSION}\")
+  set(OMNILINES_PC_DESCRIPTION \"${PROJECT_DESCRIPTION}\")
+  set(OMNILINES_PC_REQUIRES \"${omnilines_pc_requires}\")
+  include(\"${PROJECT_SOURCE_DIR}/cmake/OmnilinesPkgConfig.cmake\")")
