@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineImageDetector on the harder rendered cases of issue 13, item 7: for every model, both
 // preset views (axis along the corridor, axis vertical) and two scenes,
 //   distractors: the corridor with curved distractors (filled circles and ellipses of many sizes

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Prints a YAML or JSON file as the canonical text of test/storage_crosscheck.cpp, so that a
 test can compare what PyYAML (or Python's json) reads with what cv::FileStorage reads.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Canonical readings of one file by cv::FileStorage and by Python (storage_crosscheck.hpp).
 #include "storage_crosscheck.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reads an omnicalib output with cv::FileStorage and with a second, independent reader (PyYAML,
 // or Python's json, through test/canonical_dump.py and the system python /usr/bin/python3), as
 // one canonical text each, so that a test can require that both read the same thing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Distance from a pixel to the nearest ground-truth curve of a render (lines, distractors), for
 // the synthetic-scene tests.
 #ifndef OMNILINES_TEST_SYNTHETIC_TRUTH_DISTANCE_HPP

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI conventions of issue 14: output folders with a trailing slash (item 4), one rule for the
 // principal point in detect, calibrate-images and video, recorded in every output (item 5),
 // model names and summary lines (item 7), the progress on a terminal and in a log (item 7), and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI: omnicalib detect on a rendered image: the result file, the overlay, exit codes and
 // one-line messages, and that a failed run writes no output file (and leaves an older one as it
 // was: test_cli_failed_runs.cpp).

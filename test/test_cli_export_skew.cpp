@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI (issue 14, item 2): omnicalib export of a full calibrate result (H_c with f_x 327.7,
 // f_y 309.0, skew 28.4) carries every parameter each format can hold, and where one cannot be
 // held says so and measures what it costs. Each format is round-tripped: cv::omnidir and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI (issue 14, item 1): a run that fails leaves every file that was there exactly as it was,
 // for every command and every output it has; no temporary is left behind.
 #include <sys/stat.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CLI (issue 14, item 9): every YAML and JSON output of every command reads the same in
 // cv::FileStorage and in an independent reader: PyYAML (python3-yaml) for YAML, Python's json for
 // JSON, both through the system python /usr/bin/python3. The inputs have the names other

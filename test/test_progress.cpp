@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The progress printer of omnicalib (apps/omnicalib/progress.hpp): the terminal bar ends with
 // one final state, and a log (stderr not a terminal) gets a plain line every few seconds. The
 // clock is a variable of the test: no real time is measured. The end-to-end checks through the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The README's examples run as written (issue 14, item 6): every command of the "Command line"
 // block of README.md, in its order and in one folder as a user would type them, on generated
 // inputs named as the block names them (IMAGE, shots/, frames/%04d.png, points.csv). Optional

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The portable cv::FileStorage text of omnicalib's outputs (apps/omnicalib/storage_document.hpp):
 // what FileStorage writes is rewritten so that PyYAML and Python's json read what FileStorage
 // reads, and FileStorage still reads it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Curved distractors of the synthetic scenes (Scene::addCurvedDistractors): seeding, placement,
 // the straight lines they cut, their outlines in the ground truth against the rendered edges;
 // the noise sigma on a flat scene; seeded renders of the harder scenes.

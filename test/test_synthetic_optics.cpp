@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The optics of the renders about the principal point (RenderParams): the rim band just inside
 // the field-of-view circle and the camera's reflection with its halo, at the documented radii
 // and concentric with the principal point; the scene they hide is out of the ground truth.

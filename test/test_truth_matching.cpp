@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // evaluateLineImages, the rule of the detector benchmarks: the truth's own lines give 100 %
 // precision and recall, a distractor's or an optics edge gives 0 % precision, and the normal and
 // pixel tolerances decide.

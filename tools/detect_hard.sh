@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Measures LineImageDetector on the harder rendered cases (curved distractors with noise sigma 4;
 # rim band and camera reflection), every model, both views, the three minimal solvers:
 #   doc/data/detect_hard.csv   one row per image and solver

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Renders the figures of the harder scenes in doc/simulation.md with omnicalib:
 #   doc/figures/simulated_distractors.png  stereographic, axis along the corridor, curved
 #                                          distractors (0.5 per square metre), noise sigma 4

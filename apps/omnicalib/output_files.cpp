@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Outputs published together at the end of a successful run (see output_files.hpp).
 #include "output_files.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The outputs of one omnicalib run, published together when the run succeeds: every file is
 // written to a temporary next to its destination and renamed over it only by commit(). A run
 // that fails (an exception, an exit code other than 0) leaves every existing file as it was.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Progress on stderr (see progress.hpp).
 #include "progress.hpp"
 

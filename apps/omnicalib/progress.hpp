@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Progress of a long omnicalib job on stderr: a bar redrawn in place on a terminal, plain lines
 // every few seconds otherwise (a log then shows that the job advances).
 #ifndef OMNICALIB_PROGRESS_HPP

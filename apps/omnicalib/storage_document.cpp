@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Portable cv::FileStorage documents (see storage_document.hpp and doc/file-formats.md).
 #include "storage_document.hpp"
 

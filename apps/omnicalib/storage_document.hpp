@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one writer of omnicalib's YAML / JSON / XML files: cv::FileStorage writes the document in
 // memory, and the text is then made readable as intended by other readers too (PyYAML, any YAML
 // 1.2 parser, Python's json). What a reader can rely on is listed in doc/file-formats.md.

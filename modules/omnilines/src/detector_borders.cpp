@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The outer border and the inner occlusion of an omnidirectional image (detector_borders.hpp):
 // a Hough vote for the common centre of circles, the radii where radial-gradient edges go round
 // that centre, a geometric circle fit of each, and a classification by the texture on either

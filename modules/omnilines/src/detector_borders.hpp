@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The borders of an omnidirectional image about its principal point: the outer border (the lens
 // circle of a fisheye, the mirror rim of a catadioptric camera) and the inner occlusion (the
 // camera's own reflection in its mirror). Both are circles about (nearly) the principal point,

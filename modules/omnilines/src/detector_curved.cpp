@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Curved contours that only locally fit a line-image (detector_internal.hpp, markCurvedLines):
 // the outline of a lamp, a cable, a ring of a mirror. Within the inlier threshold a smooth curve
 // can follow a line-image for a long way, but not to the noise level: its residual along the arc

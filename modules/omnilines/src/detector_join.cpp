@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Joining the pieces of one 3D line before r_vl is known (detector_internal.hpp, joinPieces):
 // a chessboard row, a door frame behind an occluder or a wall edge cut by a lamp is found as
 // several short line-images, each with a poorly determined r_vl of its own; joined, their arc is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // r_vl from the line-images' own estimates weighted by their information
 // (detector_rvl_consensus.hpp).
 #include "detector_rvl_consensus.hpp"

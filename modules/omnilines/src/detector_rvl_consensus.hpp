@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // r_vl from the evidence of the line-images, not from their head count [BC §5, "r_vl = median"
 // made robust and weighted]: each line-image's own r_vl comes with the standard deviation its
 // curvature information allows (a long arc far from the principal point tells much, a short

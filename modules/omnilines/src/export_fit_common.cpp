@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radial samples, minimax linear fits, the covered-range search and the measured image error
 // of the model exports.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scene::addCurvedDistractors: seeded filled circles, ellipses and cables painted on every face
 // of a scene, the curved edges a line-image detector must not report as lines.
 #include <algorithm>

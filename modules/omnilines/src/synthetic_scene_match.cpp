@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // evaluateLineImages: is a reported line-image the image of a true 3D line of a render? The
 // matching rule of the detector benchmarks (precision, recall) and of their tests.
 #include <algorithm>

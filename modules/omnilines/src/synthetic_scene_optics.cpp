@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What real optics add about the principal point of a render: a bright rim band just inside the
 // field-of-view circle and, for catadioptric cameras, the camera's own dark reflection with a
 // lighter halo (RenderParams); and the radius where the field of view ends.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FacePainter: the grey level of a scene face at a point, with its curved distractors (filled
 // ellipses, cables hanging as catenaries or snaking as sinusoids) over its patches and tiles.
 #include "synthetic_scene_painter.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The grey level of a point of a scene face: its curved distractors (cables over ellipses), then
 // its patches and checkerboard; the shapes prepared once (catenary parameter, ellipse rotation)
 // and, for the renderer, found through a grid of the face.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the renderer and the ground-truth tracer share: the rays of pixels through the camera,
 // the scene they hit, the field-of-view limits and the optics overlaid about the principal
 // point (rim band, camera reflection).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // renderSyntheticImage: ray-cast, supersampled rendering of a Scene for any camera model, with
 // the optics about the principal point, blur and noise; the ground truth is traced by
 // synthetic_scene_trace.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ground truth of a render: the visible image of every straight boundary line of the scene, and
 // of every curved boundary that is not a line (distractor outlines, the optics' circles).
 #include <cmath>
