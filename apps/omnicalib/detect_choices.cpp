@@ -41,6 +41,7 @@ void writePrincipalPointChoice(cv::FileStorage& fs, const PrincipalPointEstimate
         fs << "principal_point_start_name" << p.startName;
         if (std::isfinite(p.standardDeviationPx))
             fs << "principal_point_sd" << p.standardDeviationPx;
+        fs << "principal_point_border_prior" << static_cast<int>(p.borderPriorUsed);
         if (!p.reason.empty()) fs << "principal_point_note" << p.reason;
     }
 }
@@ -50,7 +51,8 @@ std::string principalPointSummary(const PrincipalPointEstimate& p) {
     if (p.status == PRINCIPAL_POINT_GIVEN) return s + "given";
     if (p.status == PRINCIPAL_POINT_ESTIMATED)
         return s + (std::isfinite(p.standardDeviationPx)
-                        ? cv::format("estimated (sd %.2f px)", p.standardDeviationPx)
+                        ? cv::format("estimated (sd %.2f px%s)", p.standardDeviationPx,
+                                     p.borderPriorUsed ? ", with the border's centre" : "")
                         : std::string("estimated"));
     return s + "ill-conditioned (the start, " + p.startName +
            (p.reason.empty() ? std::string(")") : ": " + p.reason + ")");

@@ -2,6 +2,7 @@
 // LineImageDetector: the pipeline of [BC §5, Fig 13] over the stages of detector_*.cpp.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 #include "detector_internal.hpp"
@@ -21,6 +22,26 @@ namespace {
 using namespace detection;
 
 //! 8-bit single-channel copy of any input image.
+/** A 64-bit key of the pixels of an 8-bit single-channel image and its size (FNV-1a over
+    8-byte words): equal keys mean, up to a 2^-64 chance, the same image, so its edges can be
+    reused (principal-point rounds, model selection detect one image many times). */
+uint64 imageKey(const Mat& gray) {
+    uint64 h = 1469598103934665603ull;
+    const auto mix = [&h](uint64 v) { h = (h ^ v) * 1099511628211ull; };
+    mix(static_cast<uint64>(gray.cols) << 32 | static_cast<uint32_t>(gray.rows));
+    for (int y = 0; y < gray.rows; ++y) {
+        const uchar* row = gray.ptr<uchar>(y);
+        int x = 0;
+        for (; x + 8 <= gray.cols; x += 8) {
+            uint64 v;
+            std::memcpy(&v, row + x, 8);
+            mix(v);
+        }
+        for (; x < gray.cols; ++x) mix(row[x]);
+    }
+    return h == 0 ? 1 : h;
+}
+
 void toGray8(const Mat& in, Mat& out) {
     Mat src = in;
     if (src.channels() == 3 || src.channels() == 4) {
@@ -60,10 +81,14 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
     void detect(InputArray image, int model, Point2d pp, DetectionResult& result,
                 InputArray mask) CV_OVERRIDE;
 
+    void findValidArea(InputArray image, Point2d pp, ValidArea& area, OutputArray valid,
+                       InputArray mask) CV_OVERRIDE;
+
     Params getParams() const CV_OVERRIDE { return params_; }
     void setParams(const Params& p) CV_OVERRIDE {
         p.validate();
         params_ = p;
+        edgesKey_ = 0;
     }
     void getValidArea(OutputArray mask) const CV_OVERRIDE { valid_.copyTo(mask); }
     void getEdgeChains(std::vector<std::vector<Point2f> >& chains,
@@ -78,6 +103,7 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
         Params p = params_;
         p.read(fn);
         params_ = p;
+        edgesKey_ = 0;
     }
     void write(FileStorage& fs) const CV_OVERRIDE {
         writeFormat(fs);
@@ -87,6 +113,9 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
 
   private:
     void checkInputs(InputArray image, int model, Point2d pp, InputArray mask);
+    void checkImage(const char* caller, InputArray image, Point2d pp, InputArray mask);
+    //! Stage 1 for gray_, unless the edges of the same pixels are already in edgeBuffers_.
+    void edgesOfGray();
     void finishLines(const ModelEval& m, double R, Point2d pp, DetectionResult& result) const;
 
   public:
@@ -106,13 +135,14 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
     Params params_;
     Mat gray_, userMask_, valid_;
     EdgeBuffers edgeBuffers_;
+    //! imageKey() of the image whose edges edgeBuffers_ holds; 0 = none.
+    uint64 edgesKey_ = 0;
     EdgeChains chains_, unfiltered_;
     std::vector<int> selectedFlags_;
     std::vector<ChainLine> stage1_, final_;
 };
 
 void LineImageDetectorImpl::checkInputs(InputArray image, int model, Point2d pp, InputArray mask) {
-    if (image.empty()) CV_Error(Error::StsBadArg, "LineImageDetector::detect: empty image");
     if (model < 0 || model >= CAMERA_MODEL_COUNT)
         CV_Error_(Error::StsBadArg,
                   ("LineImageDetector::detect: unknown camera model id %d", model));
@@ -122,23 +152,45 @@ void LineImageDetectorImpl::checkInputs(InputArray image, int model, Point2d pp,
     if (model == MODEL_HYPER && !(params_.hyperFocal > 0))
         CV_Error(Error::StsBadArg,
                  "LineImageDetector::detect: the hyper model needs Params::hyperFocal > 0");
+    checkImage("detect", image, pp, mask);
+}
+
+void LineImageDetectorImpl::checkImage(const char* caller, InputArray image, Point2d pp,
+                                       InputArray mask) {
+    if (image.empty()) CV_Error_(Error::StsBadArg, ("LineImageDetector::%s: empty image", caller));
     const Size size = image.size();
     if (!std::isfinite(pp.x) || !std::isfinite(pp.y))
-        CV_Error(Error::StsBadArg, "LineImageDetector::detect: the principal point is not finite");
+        CV_Error_(Error::StsBadArg,
+                  ("LineImageDetector::%s: the principal point is not finite", caller));
     if (pp.x < 0 || pp.y < 0 || pp.x > size.width - 1 || pp.y > size.height - 1)
         CV_Error_(Error::StsBadArg,
-                  ("LineImageDetector::detect: the principal point (%g, %g) is outside the "
+                  ("LineImageDetector::%s: the principal point (%g, %g) is outside the "
                    "%dx%d image",
-                   pp.x, pp.y, size.width, size.height));
+                   caller, pp.x, pp.y, size.width, size.height));
     toGray8(image.getMat(), gray_);
     userMask_.release();
     if (!mask.empty()) {
         if (mask.size() != size)
             CV_Error_(Error::StsBadArg,
-                      ("LineImageDetector::detect: the mask is %dx%d, the image %dx%d",
+                      ("LineImageDetector::%s: the mask is %dx%d, the image %dx%d", caller,
                        mask.size().width, mask.size().height, size.width, size.height));
         toGray8(mask.getMat(), userMask_);
     }
+}
+
+void LineImageDetectorImpl::edgesOfGray() {
+    const uint64 key = imageKey(gray_);
+    if (key == edgesKey_ && edgeBuffers_.edges.size() == gray_.size()) return;
+    computeEdges(gray_, params_, edgeBuffers_);
+    edgesKey_ = key;
+}
+
+void LineImageDetectorImpl::findValidArea(InputArray image, Point2d pp, ValidArea& area,
+                                          OutputArray valid, InputArray mask) {
+    checkImage("findValidArea", image, pp, mask);
+    edgesOfGray();
+    computeValidArea(gray_, edgeBuffers_, userMask_, pp, params_, valid_, area);
+    if (valid.needed()) valid_.copyTo(valid);
 }
 
 void LineImageDetectorImpl::finishLines(const ModelEval& m, double R, Point2d pp,
@@ -210,7 +262,7 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
 
     // Stages 1-3: edges, valid area, edge chains, no circles about the principal point.
     stage("valid area");
-    computeEdges(gray_, params_, edgeBuffers_);
+    edgesOfGray();
     computeValidArea(gray_, edgeBuffers_, userMask_, pp, params_, valid_, result.validArea);
     stage("edge chains");
     linkEdgeChains(valid_, params_, edgeBuffers_, unfiltered_);

@@ -61,11 +61,42 @@ struct Run {
     Point2d start;
     std::string name;
     DetectionResult result;
-    Point2d reached;  //!< the last point of the rounds
-    double sd = std::numeric_limits<double>::infinity();
+    Point2d reached;                                           //!< the last point of the rounds
+    double sd = std::numeric_limits<double>::infinity();       //!< of the returned point
+    double linesSd = std::numeric_limits<double>::infinity();  //!< of the lines' estimate
     int rounds = 0;
     std::string reason;
+    //! The outer border's centre as a prior of the point (when usePrior), pixels.
+    bool usePrior = false;
+    Point2d prior;
+    bool priorUsed = false;  //!< the last round fused the prior
 };
+
+/** Combines the point @p lines from the line-images (covariance @p C) with the outer border's
+    centre @p rim: the inverse-covariance weighted mean (C + s_m^2 I)^-1 and s_r^-2 I, where s_m
+    is the model-mismatch floor of the line estimate and s_r the spread of the border's centre
+    about the principal point (PrincipalPointParams). The line-images' covariance alone is
+    optimistic on a real lens: the ideal model's curves do not fit its profile, which moves the
+    point by a few pixels (doc/principal-point-and-model.md); the image circle's centre is an
+    independent measurement of the same point. When the two disagree by more than 3 standard
+    deviations of their difference, they measure different things (a decentred rim) and the
+    line-images are kept. Returns the fused covariance through @p C. */
+Point2d fuseWithBorder(Point2d lines, Matx22d& C, Point2d rim, double mismatchPx, double rimPx,
+                       bool& fused) {
+    const Matx22d L = C + Matx22d(mismatchPx * mismatchPx, 0, 0, mismatchPx * mismatchPx);
+    const double r2 = rimPx * rimPx;
+    const Point2d d = lines - rim;
+    const Matx22d S = L + Matx22d(r2, 0, 0, r2);
+    const Matx21d dv(d.x, d.y);
+    const double m2 = (dv.t() * S.inv() * dv)(0);
+    fused = std::isfinite(m2) && m2 <= 9;
+    if (!fused) return lines;
+    const Matx22d Li = L.inv(), Ri(1 / r2, 0, 0, 1 / r2);
+    const Matx22d F = (Li + Ri).inv();
+    const Matx21d x = F * (Li * Matx21d(lines.x, lines.y) + Ri * Matx21d(rim.x, rim.y));
+    C = F;
+    return Point2d(x(0), x(1));
+}
 
 double worstStandardDeviation(const Matx22d& C) {
     if (!std::isfinite(C(0, 0)) || !std::isfinite(C(1, 1)) || !std::isfinite(C(0, 1)))
@@ -77,17 +108,17 @@ double worstStandardDeviation(const Matx22d& C) {
 }
 
 /** Rounds of detection and refinement from run.start; run.reason stays empty when the point
-    converged, is well determined and plausible. */
+    converged, is well determined and plausible. Each round detects at the point and refines it
+    with the inliers found there (one joint robust fit); the rounds stop when the refinement
+    moves the point by less than p.convergencePx, and the detection of that round is the
+    result, so the reported point is the one the line-images were detected at. */
 void iterate(LineImageDetector& detector, const Mat& image, int model, const Mat& mask,
-             const PrincipalPointParams& p, const DetectionResult* atStart, Run& run) {
+             const PrincipalPointParams& p, Run& run) {
     const Size size = image.size();
     const double radius = p.searchFraction * std::min(size.width, size.height);
     Point2d pp = run.start;
     run.reached = pp;
-    if (atStart)
-        run.result = *atStart;
-    else
-        detector.detect(image, model, pp, run.result, mask);
+    detector.detect(image, model, pp, run.result, mask);
     const DetectionResult first = run.result;
     for (run.rounds = 1; run.rounds <= p.rounds; ++run.rounds) {
         if (!run.result.found()) {
@@ -101,6 +132,16 @@ void iterate(LineImageDetector& detector, const Mat& image, int model, const Mat
             run.reason = "the refinement failed";
             break;
         }
+        // Whether the line-images fix the point is decided on their own covariance; the
+        // reported deviation is that of the fused point.
+        run.linesSd = worstStandardDeviation(cov);
+        if (run.usePrior) {
+            const double side = std::min(size.width, size.height);
+            bool fused = false;
+            next = fuseWithBorder(next, cov, run.prior, p.modelMismatchFraction * side,
+                                  p.borderCentreFraction * side, fused);
+            run.priorUsed = fused;
+        }
         run.sd = worstStandardDeviation(cov);
         run.reached = next;
         if (norm(next - run.start) > radius) {
@@ -110,7 +151,7 @@ void iterate(LineImageDetector& detector, const Mat& image, int model, const Mat
         next.x = std::min(std::max(next.x, 0.0), size.width - 1.0);
         next.y = std::min(std::max(next.y, 0.0), size.height - 1.0);
         const double moved = norm(next - pp);
-        if (moved < 0.05) break;
+        if (moved < p.convergencePx) break;
         if (run.rounds == p.rounds) {
             // Still moving after the last round (the detections at two nearby points differ):
             // the step counts as an uncertainty of half its length.
@@ -121,9 +162,11 @@ void iterate(LineImageDetector& detector, const Mat& image, int model, const Mat
         detector.detect(image, model, pp, run.result, mask);
     }
     if (run.rounds > p.rounds) run.rounds = p.rounds;
-    if (run.reason.empty() && !(run.sd <= p.maxStandardDeviationPx))
-        run.reason =
-            "the line-images do not fix it (standard deviation " + format("%.2g", run.sd) + " px)";
+    // With the border's centre fused the point is fixed by both; alone, the line-images must
+    // fix it.
+    if (run.reason.empty() && !run.priorUsed && !(run.linesSd <= p.maxStandardDeviationPx))
+        run.reason = "the line-images do not fix it (standard deviation " +
+                     format("%.2g", run.linesSd) + " px)";
     if (!run.reason.empty()) run.result = first;
 }
 
@@ -173,23 +216,33 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
                             InputArray maskIn, const PrincipalPointParams& p) {
     if (detector.empty()) CV_Error(Error::StsBadArg, "estimatePrincipalPoint: no detector");
     if (p.rounds < 1 || !(p.stepPx > 0) || !(p.searchFraction > 0) ||
-        !(p.maxStandardDeviationPx > 0) || p.maxLines < 1 ||
+        !(p.maxStandardDeviationPx > 0) || p.maxLines < 1 || !(p.convergencePx > 0) ||
+        !(p.borderCentreFraction >= 0) || !(p.modelMismatchFraction >= 0) ||
         (!p.startFromValidArea && !p.startFromImageCentre))
         CV_Error(Error::StsBadArg,
                  "estimatePrincipalPoint: rounds, stepPx, searchFraction, "
-                 "maxStandardDeviationPx and maxLines must be positive, and one start enabled");
+                 "maxStandardDeviationPx, maxLines and convergencePx must be positive, "
+                 "borderCentreFraction and modelMismatchFraction not negative, and one start "
+                 "enabled");
     const Mat image = imageIn.getMat(), mask = maskIn.getMat();
     if (image.empty()) CV_Error(Error::StsBadArg, "estimatePrincipalPoint: empty image");
     estimate = PrincipalPointEstimate();
     const Point2d centre((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
-    // The detection at the image centre also gives the valid area.
-    DetectionResult atCentre;
-    detector->detect(image, model, centre, atCentre, mask);
+    // The valid area at the image centre gives the outer border (the lens circle or the mirror
+    // rim), whose centre is the physical prior of the principal point; its edges are kept by
+    // the detector for the rounds that follow. A user mask's border is fitted instead.
+    ValidArea area;
     Mat valid;
-    detector->getValidArea(valid);
+    detector->findValidArea(image, centre, area, valid, mask);
     Point2d circle;
     double radius = 0;
-    estimate.validAreaCircleFound = !valid.empty() && fitValidAreaCircle(valid, circle, radius);
+    if (area.outerFound) {
+        circle = area.outerCentre;
+        radius = area.outerRadius;
+        estimate.validAreaCircleFound = true;
+    } else {
+        estimate.validAreaCircleFound = !valid.empty() && fitValidAreaCircle(valid, circle, radius);
+    }
     if (estimate.validAreaCircleFound) {
         estimate.validAreaCentre = circle;
         estimate.validAreaRadius = radius;
@@ -201,17 +254,21 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
         Run r;
         r.start = circle;
         r.name = "valid_area_circle";
+        r.usePrior = p.borderCentreFraction > 0;
+        r.prior = circle;
         runs.push_back(r);
     }
-    if (runs.empty() || (p.startFromImageCentre && norm(circle - centre) > 1)) {
+    // One start: the border's centre when there is a border, the image centre otherwise. A
+    // second run from the image centre when the border's run fails was tried and removed: it
+    // ended up to 14 px off on a real catadioptric image where the border's centre was within
+    // 1 px (doc/principal-point-and-model.md); the border is the better evidence.
+    if (runs.empty()) {
         Run r;
         r.start = centre;
         r.name = "image_centre";
         runs.push_back(r);
     }
-    for (Run& r : runs)
-        iterate(*detector, image, model, mask, p, r.name == "image_centre" ? &atCentre : nullptr,
-                r);
+    for (Run& r : runs) iterate(*detector, image, model, mask, p, r);
     std::vector<DetectionResult> dets;
     for (const Run& r : runs) dets.push_back(r.result);
     const std::vector<double> scores = scoreDetections(dets);
@@ -219,13 +276,6 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
     for (size_t i = 0; i < runs.size(); ++i)
         if (runs[i].reason.empty() && (best < 0 || scores[i] < scores[best]))
             best = static_cast<int>(i);
-    // Two accepted runs that end more than 2 px apart: the scores then compare detections of
-    // different inlier sets, and the image-centre run has been seen to win with a point tens of
-    // pixels off (doc/principal-point-and-model.md). The rim circle is the physical prior:
-    // its run (the first) is kept.
-    if (runs.size() == 2 && runs[0].reason.empty() && runs[1].reason.empty() &&
-        norm(runs[0].result.principalPoint - runs[1].result.principalPoint) > 2)
-        best = 0;
     const bool ok = best >= 0;
     if (!ok) best = 0;  // the first start: the valid-area circle when there is one
     const Run& r = runs[best];
@@ -239,6 +289,7 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
     estimate.rounds = r.rounds;
     estimate.score = scores[best];
     estimate.reason = r.reason;
+    estimate.borderPriorUsed = r.priorUsed;
 }
 
 }  // namespace omnilines

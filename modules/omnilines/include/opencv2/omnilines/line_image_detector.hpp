@@ -230,6 +230,20 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
     CV_WRAP virtual void detect(InputArray image, int model, Point2d principalPoint,
                                 CV_OUT DetectionResult& result, InputArray mask = noArray()) = 0;
 
+    /** @brief The valid area of @p image as detect() finds it at @p principalPoint, without
+    looking for line-images: the user mask (its polarity decided as in detect()), or the dark
+    surround, the outer border and the inner occlusion found from the edges. Cheap next to
+    detect() (the edges are its main cost), and the edges are kept: a detect() of the same
+    image that follows does not compute them again. estimatePrincipalPoint() starts from the
+    outer border's centre found this way.
+    @param image, principalPoint, mask as in detect().
+    @param[out] area what was found.
+    @param[out] valid the valid-area mask (255 = valid), eroded by Params::maskMargin.
+    @throws cv::Exception (StsBadArg) as detect() for the image, the point and the mask. */
+    CV_WRAP virtual void findValidArea(InputArray image, Point2d principalPoint,
+                                       CV_OUT ValidArea& area, OutputArray valid = noArray(),
+                                       InputArray mask = noArray()) = 0;
+
     CV_WRAP virtual Params getParams() const = 0;
     //! @throws cv::Exception if a setting is invalid.
     CV_WRAP virtual void setParams(const Params& params) = 0;

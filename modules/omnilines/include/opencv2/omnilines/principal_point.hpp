@@ -38,9 +38,22 @@ struct CV_EXPORTS_W_SIMPLE PrincipalPointParams {
     CV_PROP_RW double maxStandardDeviationPx = 1.0;
     //! Line-images used by the refinement at most (the longest).
     CV_PROP_RW int maxLines = 32;
+    /** The rounds stop when the refinement moves the point by less than this (pixels): a
+        further detection would change the line-images by a fraction of a pixel. */
+    CV_PROP_RW double convergencePx = 0.3;
+    /** Standard deviation of the outer border's centre (the lens circle, the mirror rim) about
+        the principal point, as a share of the image's shorter side; the centre is fused with
+        the line-images' estimate as a prior. 0 = no prior. The default, 0.3 % (1.4 px at 480
+        rows), is the decentring seen between the image circle and chessboard calibrations. */
+    CV_PROP_RW double borderCentreFraction = 0.003;
+    /** Floor of the standard deviation of the line-images' estimate, as a share of the
+        shorter side: an ideal model fitted to a real lens moves the point by a few pixels
+        that the Gauss-Newton covariance does not see. Used only when fusing with the border. */
+    CV_PROP_RW double modelMismatchFraction = 0.004;
     //! Start from the centre of a circle fitted to the valid-area border (when one fits).
     CV_PROP_RW bool startFromValidArea = true;
-    //! Start from the image centre ((w - 1) / 2, (h - 1) / 2).
+    /** Start from the image centre ((w - 1) / 2, (h - 1) / 2) when there is no border (or
+        startFromValidArea is false); the only start then, whatever this says. */
     CV_PROP_RW bool startFromImageCentre = true;
 };
 
@@ -66,6 +79,8 @@ struct CV_EXPORTS_W_SIMPLE PrincipalPointEstimate {
     //! Score of the chosen start's detection (mean truncated squared distance, px^2).
     CV_PROP_RW double score = 0;
     CV_PROP_RW std::string reason;  //!< why it is ill-conditioned ("" otherwise)
+    //! The outer border's centre was fused with the line-images' estimate (they agreed).
+    CV_PROP_RW bool borderPriorUsed = false;
 };
 
 /** @brief The centre and radius of a circle fitted to the border of a valid-area mask
@@ -92,11 +107,12 @@ CV_EXPORTS_W bool refinePrincipalPoint(const DetectionResult& detection, double 
                                        int maxLines, CV_OUT Point2d& principalPoint,
                                        CV_OUT double& rvl, CV_OUT Matx22d& covariance);
 
-/** @brief Detects line-images and estimates the principal point with them: from each start
-(the valid-area circle centre, the image centre), rounds of detect() and
-refinePrincipalPoint() until the point moves by less than 0.05 px; the start whose detection
-has the lower score (scoreDetections() over both) wins. When the covariance is too wide, the
-point leaves the plausible range or nothing is found, the status is
+/** @brief Detects line-images and estimates the principal point with them: from the centre of
+the outer border (LineImageDetector::findValidArea(), or a circle fitted to the user mask's
+border) and, when that run fails or there is no border, from the image centre, rounds of
+detect() and refinePrincipalPoint() until the point moves by less than
+PrincipalPointParams::convergencePx; of two runs the lower score (scoreDetections()) wins. When the
+covariance is too wide, the point leaves the plausible range or nothing is found, the status is
 PRINCIPAL_POINT_ILL_CONDITIONED and the detection at the start is returned.
 @param detector the detector (its Params apply; hyper needs Params::hyperFocal).
 @param image, model, mask as LineImageDetector::detect().
