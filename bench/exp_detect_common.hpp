@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shared pieces of the detector experiments (exp_detect_*.cpp): matching detected line-images
-// to the ground truth of a rendered image, statistics, CSV output and argument parsing.
+// to the ground truth of a rendered image, statistics, CSV output and argument parsing, and the
+// sample images of ../shared/data/real with the circle of their masks.
 #ifndef OMNILINES_BENCH_EXP_DETECT_COMMON_HPP
 #define OMNILINES_BENCH_EXP_DETECT_COMMON_HPP
 
@@ -8,7 +9,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines/line_image_detector.hpp>
 #include <opencv2/omnilines/synthetic_scene.hpp>
@@ -200,6 +203,64 @@ inline Evaluation evaluate(const SyntheticImage& truth, const DetectionResult& r
         if (it->second < 1.0) ++e.foundAccurate;
     }
     return e;
+}
+
+//! One sample image of ../shared/data/real (its README's table).
+struct RealImage {
+    const char* name;  // file name without extension
+    int model;
+    const char* group;  // one camera and lens setting
+};
+
+//! The images of ../shared/data/real, grouped by camera (one camera and lens setting).
+const RealImage kRealImages[] = {
+    {"paracat_1024x768_01", MODEL_PARA, "paracatadioptric 1024x768"},
+    {"paracat_1024x768_02", MODEL_PARA, "paracatadioptric 1024x768"},
+    {"hypercat_1280x1024_01", MODEL_HYPER, "hypercatadioptric 1280x1024"},
+    {"hypercat_1280x1024_02", MODEL_HYPER, "hypercatadioptric 1280x1024"},
+    {"hypercat_1280x1024_03", MODEL_HYPER, "hypercatadioptric 1280x1024"},
+    {"fisheyeEquiangular_1024x768_01", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
+    {"fisheyeEquiangular_1024x768_02", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
+    {"fisheyeEquiangular_1024x768_03", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
+    {"fisheyeEquiangular_1024x768_04", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
+    {"fisheyeEquiangular_1024x768_05", MODEL_EQUIANGULAR, "equiangular fisheye 1024x576"},
+    {"fisheyeEquisolid_1024x768", MODEL_EQUISOLID, "equisolid drawing"},
+    {"fisheyeOrtho_1024x768", MODEL_ORTHOGRAPHIC, "orthographic drawing"},
+};
+
+inline bool exists(const std::string& path) {
+    return std::ifstream(path).good();
+}
+
+/** Centre of the circle fitted (algebraic least squares) to the outer border of the valid area:
+    the points of the largest contour that are not on the image frame. */
+inline bool maskCircleCentre(const cv::Mat& mask, cv::Point2d& centre, double& radius) {
+    std::vector<std::vector<cv::Point> > contours;
+    cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    if (contours.empty()) return false;
+    size_t best = 0;
+    for (size_t i = 1; i < contours.size(); ++i)
+        if (cv::contourArea(contours[i]) > cv::contourArea(contours[best])) best = i;
+    cv::Mat A(0, 3, CV_64F), b(0, 1, CV_64F);
+    for (const cv::Point& p : contours[best]) {
+        if (p.x <= 1 || p.y <= 1 || p.x >= mask.cols - 2 || p.y >= mask.rows - 2) continue;
+        const double row[3] = {double(p.x), double(p.y), 1.0};
+        A.push_back(cv::Mat(1, 3, CV_64F, const_cast<double*>(row)).clone());
+        b.push_back(-(double(p.x) * p.x + double(p.y) * p.y));
+    }
+    if (A.rows < 10) return false;
+    cv::Mat sol;
+    if (!cv::solve(A, b, sol, cv::DECOMP_SVD)) return false;
+    centre = cv::Point2d(-sol.at<double>(0) / 2, -sol.at<double>(1) / 2);
+    radius = std::sqrt(centre.dot(centre) - sol.at<double>(2));
+    return std::isfinite(radius);
+}
+
+/** The valid area of a .pbm mask of ../shared/data/real: PBM 1 is black, and these masks mark
+    the valid area in black, so it is inverted (255 = valid). Empty if @p path cannot be read. */
+inline cv::Mat readRealMask(const std::string& path) {
+    const cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    return m.empty() ? m : cv::Mat(255 - m);
 }
 
 inline double median(std::vector<double> v) {

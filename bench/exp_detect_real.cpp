@@ -8,7 +8,6 @@
 // Usage: exp_detect_real [--real DIR] [--data DIR] [--figures DIR] [--hyper-focal F]
 // Writes DATA/detect_real.csv, FIGURES/real_<image>.jpg (512 px wide) and prints markdown tables.
 // Rerun with tools/detect_real.sh. The input images are never copied.
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -17,55 +16,6 @@
 using namespace detect_exp;
 
 namespace {
-
-struct RealImage {
-    const char* name;  // file name without extension
-    int model;
-    const char* group;  // one camera and lens setting
-};
-
-const RealImage kImages[] = {
-    {"paracat_1024x768_01", MODEL_PARA, "paracatadioptric 1024x768"},
-    {"paracat_1024x768_02", MODEL_PARA, "paracatadioptric 1024x768"},
-    {"hypercat_1280x1024_01", MODEL_HYPER, "hypercatadioptric 1280x1024"},
-    {"hypercat_1280x1024_02", MODEL_HYPER, "hypercatadioptric 1280x1024"},
-    {"hypercat_1280x1024_03", MODEL_HYPER, "hypercatadioptric 1280x1024"},
-    {"fisheyeEquiangular_1024x768_01", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
-    {"fisheyeEquiangular_1024x768_02", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
-    {"fisheyeEquiangular_1024x768_03", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
-    {"fisheyeEquiangular_1024x768_04", MODEL_EQUIANGULAR, "equiangular fisheye 1024x768"},
-    {"fisheyeEquiangular_1024x768_05", MODEL_EQUIANGULAR, "equiangular fisheye 1024x576"},
-    {"fisheyeEquisolid_1024x768", MODEL_EQUISOLID, "equisolid drawing"},
-    {"fisheyeOrtho_1024x768", MODEL_ORTHOGRAPHIC, "orthographic drawing"},
-};
-
-bool exists(const std::string& path) {
-    return std::ifstream(path).good();
-}
-
-/** Centre of the circle fitted (algebraic least squares) to the outer border of the valid area:
-    the points of the largest contour that are not on the image frame. */
-bool maskCircleCentre(const cv::Mat& mask, cv::Point2d& centre, double& radius) {
-    std::vector<std::vector<cv::Point> > contours;
-    cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    if (contours.empty()) return false;
-    size_t best = 0;
-    for (size_t i = 1; i < contours.size(); ++i)
-        if (cv::contourArea(contours[i]) > cv::contourArea(contours[best])) best = i;
-    cv::Mat A(0, 3, CV_64F), b(0, 1, CV_64F);
-    for (const cv::Point& p : contours[best]) {
-        if (p.x <= 1 || p.y <= 1 || p.x >= mask.cols - 2 || p.y >= mask.rows - 2) continue;
-        const double row[3] = {double(p.x), double(p.y), 1.0};
-        A.push_back(cv::Mat(1, 3, CV_64F, const_cast<double*>(row)).clone());
-        b.push_back(-(double(p.x) * p.x + double(p.y) * p.y));
-    }
-    if (A.rows < 10) return false;
-    cv::Mat sol;
-    if (!cv::solve(A, b, sol, cv::DECOMP_SVD)) return false;
-    centre = cv::Point2d(-sol.at<double>(0) / 2, -sol.at<double>(1) / 2);
-    radius = std::sqrt(centre.dot(centre) - sol.at<double>(2));
-    return std::isfinite(radius);
-}
 
 struct Run {
     DetectionResult result;
@@ -109,7 +59,7 @@ int main(int argc, char** argv) {
         "| image | model | principal point | r_vl | own parameter | line-images | r_vl "
         "with the image centre |\n|---|---|---|---|---|---|---|\n");
     std::map<std::string, std::vector<double> > groups, groupsCentre;
-    for (const RealImage& ri : kImages) {
+    for (const RealImage& ri : kRealImages) {
         const std::string path = dir + "/" + ri.name + ".jpg";
         const cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
         if (img.empty()) {
@@ -119,8 +69,7 @@ int main(int argc, char** argv) {
         cv::Mat mask;
         const std::string maskPath = dir + "/" + ri.name + ".pbm";
         if (exists(maskPath)) {
-            // PBM 1 is black: these masks mark the valid area in black.
-            mask = 255 - cv::imread(maskPath, cv::IMREAD_GRAYSCALE);
+            mask = readRealMask(maskPath);
         }
         const cv::Point2d centre((img.cols - 1) / 2.0, (img.rows - 1) / 2.0);
         cv::Point2d pp = centre;
@@ -173,12 +122,12 @@ int main(int argc, char** argv) {
     for (double f : {300.0, 500.0, 700.0, 1000.0, 1500.0, 2000.0, 3000.0, 5000.0}) {
         std::vector<double> v;
         std::string list;
-        for (const RealImage& ri : kImages) {
+        for (const RealImage& ri : kRealImages) {
             if (ri.model != MODEL_HYPER) continue;
             const cv::Mat img = cv::imread(dir + "/" + ri.name + ".jpg", cv::IMREAD_GRAYSCALE);
             const std::string maskPath = dir + "/" + ri.name + ".pbm";
             if (img.empty() || !exists(maskPath)) continue;
-            const cv::Mat mask = 255 - cv::imread(maskPath, cv::IMREAD_GRAYSCALE);
+            const cv::Mat mask = readRealMask(maskPath);
             cv::Point2d pp((img.cols - 1) / 2.0, (img.rows - 1) / 2.0);
             double radius;
             maskCircleCentre(mask, pp, radius);
