@@ -7,7 +7,7 @@ file(GLOB omnilines_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/t
 # Two self-contained pieces of the CLI are unit-tested directly: the portable FileStorage text
 # (storage_document.cpp) and the progress printer (progress.cpp).
 add_executable(omnilines_tests test_main.cpp test_support.cpp cli_runner.cpp
-               storage_crosscheck.cpp ${omnilines_test_sources}
+               storage_crosscheck.cpp real_image_runs.cpp ${omnilines_test_sources}
                ${PROJECT_SOURCE_DIR}/apps/omnicalib/storage_document.cpp
                ${PROJECT_SOURCE_DIR}/apps/omnicalib/progress.cpp)
 target_link_libraries(omnilines_tests PRIVATE omnilines::omnilines Catch2::Catch2 Eigen3::Eigen
