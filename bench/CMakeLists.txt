@@ -11,3 +11,12 @@ foreach(src ${omnilines_bench_sources})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/modules/omnilines/src
                              ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+# The real-image benchmark runs the omnicalib binary through the test suite's process runner and
+# shares its set table, YAML reading and statistics with the test test_real_calibrated.cpp.
+target_sources(exp_real_images PRIVATE ${PROJECT_SOURCE_DIR}/test/cli_runner.cpp
+               ${PROJECT_SOURCE_DIR}/test/real_image_runs.cpp)
+target_include_directories(exp_real_images PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_compile_definitions(exp_real_images PRIVATE OMNILINES_BINARY_DIR="${PROJECT_BINARY_DIR}")
+if(TARGET omnicalib)
+  add_dependencies(exp_real_images omnicalib)
+endif()
