@@ -231,18 +231,18 @@ int main(int argc, char** argv) {
         return 1;
     }
 
-    // Per-image CSV.
-    const std::string perImagePath = dataDir + "/real_images_per_image.csv";
-    FILE* per = std::fopen(perImagePath.c_str(), "w");
-    if (!per) {
-        std::fprintf(stderr, "cannot write %s\n", perImagePath.c_str());
+    // Both CSV files are opened before anything is written.
+    FILE* per = std::fopen((dataDir + "/real_images_per_image.csv").c_str(), "w");
+    FILE* csv = std::fopen((dataDir + "/real_images.csv").c_str(), "w");
+    if (!per || !csv) {
+        std::fprintf(stderr, "cannot write the CSV files in %s\n", dataDir.c_str());
         return 1;
     }
+    // Per-image CSV.
     std::fprintf(per,
                  "camera,image,run,exit_code,r_vl,r_vl_sigma,u0,v0,principal_point_status,lines,"
                  "axis_normal_lines,border_lines,rejected_concentric_chains,rejected_concentric,"
-                 "rejected_curved,"
-                 "rejected_too_short,rejected_rvl_outliers,wall_s,cpu_s\n");
+                 "rejected_curved,rejected_too_short,rejected_rvl_outliers,wall_s,cpu_s\n");
     for (const SetResult& r : results)
         for (int k = 0; k < 2; ++k)
             for (const DetectionRun& d : k == 0 ? r.given : r.estimated)
@@ -258,12 +258,6 @@ int main(int argc, char** argv) {
     std::fclose(per);
 
     // Per-camera CSV.
-    const std::string csvPath = dataDir + "/real_images.csv";
-    FILE* csv = std::fopen(csvPath.c_str(), "w");
-    if (!csv) {
-        std::fprintf(stderr, "cannot write %s\n", csvPath.c_str());
-        return 1;
-    }
     std::fprintf(
         csv,
         "camera,source,model,images,reference_rvl,ideal_model_rvl,given_point,"

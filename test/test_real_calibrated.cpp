@@ -30,20 +30,16 @@ struct RealBound {
 };
 
 // clang-format off
-// Measured on 2026-12-17 (branch issue13-realbench, detector of main 16f3e8e), with the reference
-// principal point, by this test and by tools/real_images.sh (doc/data/real_images.md):
-//   kaidan-omni  median r_vl 136.6 (-1.9 %), range 5.6 %, border arcs in 17 of 17 images,
-//                axis normal in 16 of 17
-//   fisheye190   median r_vl 299.9 (-8.4 %), range 2.4 %, border arcs in 6 of 8, axis normal 3 of 8
-//   gopro-hd2    r_vl 2670.7 (-1.3 %), one image, no border arc, no axis normal
-// Bounds: the error + about 1 point, the range + about 2 points, the image counts + 1 (at most
-// all images: kaidan-omni's border bound checks nothing yet; gopro-hd2, one image, stays at 0). The issue's targets (doc/real_images.md) are 4 % / 3 % / 3 %, range 5 % and at
-// most 1 image in 10; tighten towards them as the detector improves.
+// Measured on 2026-12-17 (detector of main 16f3e8e) with the reference principal point, by this
+// test and by tools/real_images.sh (doc/data/real_images.md). Bounds: the error + about 1 point,
+// the range + about 2 points, the image counts + 1, at most all images (kaidan-omni's border
+// bound checks nothing yet; gopro-hd2, one image, stays at 0). The issue's targets are 4 % /
+// 3 % / 3 %, a range of 5 % and at most 1 image in 10: tighten towards them.
 const RealBound kBounds[] = {
-    // camera          |error| %  range %  border   axis normal (images)
-    {"kaidan-omni",    3.0,       7.5,     17,      17},
-    {"fisheye190",     9.5,       4.5,     7,       4},
-    {"gopro-hd2",      2.5,       0,       0,       0},
+    // camera        |error| %  range %  border  axis normal (images)
+    {"kaidan-omni",  3.0,       7.5,     17,     17},  // measured 1.9 %, 5.6 %, 17 / 17, 16 / 17
+    {"fisheye190",   9.5,       4.5,     7,      4},   // measured 8.4 %, 2.4 %, 6 / 8, 3 / 8
+    {"gopro-hd2",    2.5,       0,       0,      0},   // measured 1.3 %, one image, 0, 0
 };
 // clang-format on
 
