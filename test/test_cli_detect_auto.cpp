@@ -58,7 +58,10 @@ TEST_CASE("omnicalib detect estimates the principal point without --principal-po
     // The rendered field of view ends inside the frame: its rim circle is the start.
     CHECK(static_cast<std::string>(fs["principal_point_start_name"]) == "valid_area_circle");
     CHECK(cv::norm(pointOf(fs["principal_point_start"]) - kTruePoint) < 1.0);  // measured 0.2
-    CHECK(static_cast<double>(fs["principal_point_sd"]) < 1.0);
+    // Fused with the border's centre: the deviation is below the border's own, 0.3 % of the
+    // shorter side (1.44 px), and above the floor-free line estimate's (measured 1.15 px).
+    CHECK(static_cast<double>(fs["principal_point_sd"]) < 0.003 * 480);
+    CHECK(static_cast<int>(fs["principal_point_border_prior"]) == 1);
     CHECK(fs["model_selection"].empty());
 
     // Given: kept as it is, and said so.

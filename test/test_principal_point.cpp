@@ -225,3 +225,50 @@ TEST_CASE("principal point: ill-conditioned when the line-images do not fix it",
     CHECK_FALSE(est.reason.empty());
     CHECK(est.principalPoint == est.start);
 }
+
+TEST_CASE("principal point: the border's centre fused as a prior, and refused when it disagrees",
+          "[principal_point][detector]") {
+    const cv::Point2d truth(319.5 + 6, 239.5 - 4);
+    const Scene scene = Scene::corridor();
+    const CameraModel camera(MODEL_EQUIANGULAR, 250, truth);
+    RenderParams rp;
+    rp.maxElevationDegrees = 105;
+    rp.rimBand = true;
+    rp.noiseSeed = 5;
+    const SyntheticImage img =
+        renderSyntheticImage(camera, cv::Size(640, 480), scene,
+                             presetPose(scene, VIEW_CORRIDOR).perturbed(scene, 2.0, 0.1, 5), rp);
+    DetectionResult res;
+    PrincipalPointEstimate est;
+    estimatePrincipalPoint(LineImageDetector::create(), img.image, MODEL_EQUIANGULAR, res, est);
+    INFO("estimate " << est.principalPoint << " start " << est.start << " sd "
+                     << est.standardDeviationPx << " " << est.reason);
+    CHECK(est.startName == "valid_area_circle");
+    CHECK(est.status == PRINCIPAL_POINT_ESTIMATED);
+    CHECK(est.borderPriorUsed);
+    CHECK(cv::norm(est.principalPoint - truth) < 1.0);  // measured 0.2 px
+    // The prior has a floor: the fused deviation is at most the border's own (1.44 px here).
+    CHECK(est.standardDeviationPx <= 0.003 * 480 + 1e-9);
+
+    // Without the prior the lines alone decide, from the same start.
+    PrincipalPointParams noPrior;
+    noPrior.borderCentreFraction = 0;
+    estimatePrincipalPoint(LineImageDetector::create(), img.image, MODEL_EQUIANGULAR, res, est,
+                           cv::noArray(), noPrior);
+    CHECK_FALSE(est.borderPriorUsed);
+    CHECK(est.status == PRINCIPAL_POINT_ESTIMATED);
+    CHECK(cv::norm(est.principalPoint - truth) < 1.0);
+
+    // A user mask whose border is a circle 25 px off the point: the two disagree by far more
+    // than their deviations, so the border is not fused and the lines move the point back.
+    cv::Mat mask(img.image.size(), CV_8UC1, cv::Scalar(0));
+    cv::circle(mask, cv::Point(cvRound(truth.x) + 25, cvRound(truth.y)), 200, cv::Scalar(255), -1);
+    estimatePrincipalPoint(LineImageDetector::create(), img.image, MODEL_EQUIANGULAR, res, est,
+                           mask);
+    CHECK(est.startName == "valid_area_circle");
+    CHECK(cv::norm(est.start - truth) > 20);
+    CHECK_FALSE(est.borderPriorUsed);
+    CHECK(est.status == PRINCIPAL_POINT_ESTIMATED);
+    // Measured 2.37 px (from 25 px): the mask also cuts the outer arcs, which fix the point best.
+    CHECK(cv::norm(est.principalPoint - truth) < 3.0);
+}
