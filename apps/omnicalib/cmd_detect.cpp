@@ -122,6 +122,8 @@ void run(const DetectOptions& o) {
     const std::string note = maskPolarityNote(o.mask, o.invertMask, result.validArea.source);
     if (!note.empty()) std::fprintf(stderr, "%s\n", note.c_str());
     if (!result.found()) couldNotDo("no line-image found in '" + o.image + "'");
+    const std::string unreliable = unreliableReason(result);
+    if (!unreliable.empty()) couldNotDo("no reliable r_vl in '" + o.image + "': " + unreliable);
 
     DetectionProvenance prov;
     prov.image = o.image;

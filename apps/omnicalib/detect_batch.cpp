@@ -112,6 +112,10 @@ void processImage(const Job& job, Row& row) {
         row.status = "no_lines";
         return;
     }
+    if (!unreliableReason(result).empty()) {
+        row.status = "unreliable";
+        return;
+    }
     DetectionProvenance prov;
     prov.image = row.image;
     prov.solver = job.o->solver;

@@ -33,6 +33,16 @@ int parseSolver(const std::string& name) {
     badInput("unknown solver '" + name + "' (valid: 3pt, 2pt, 2pt2)");
 }
 
+std::string unreliableReason(const DetectionResult& r) {
+    if (r.calibrationLineCount < 3)
+        return cv::format("only %d line-image%s constrain r_vl", r.calibrationLineCount,
+                          r.calibrationLineCount == 1 ? "" : "s");
+    if (!(r.rvlSigma <= 0.05 * r.rvl))
+        return cv::format("r_vl %.1f px is uncertain by %.0f %% (sigma %.1f px)", r.rvl,
+                          100 * r.rvlSigma / r.rvl, r.rvlSigma);
+    return "";
+}
+
 std::string validAreaSourceName(int source) {
     switch (source) {
         case VALID_AREA_MASK:

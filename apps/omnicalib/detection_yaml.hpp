@@ -26,6 +26,11 @@ struct DetectionProvenance {
     bool jointResult = false;
 };
 
+/** Why the r_vl of a found detection is not reliable enough to report ("" when it is): fewer
+    than 3 line-images constrain it, or its standard deviation exceeds 5 % (a real camera's
+    images give 0.1-0.7 %, see doc/real_images.md). A confident wrong r_vl is worse than none. */
+std::string unreliableReason(const cv::omnilines::DetectionResult& r);
+
 //! The command-line name of a MinimalSolverType ("3pt", "2pt", "2pt2").
 std::string solverName(int solver);
 //! The MinimalSolverType of a command-line name; CliError(EXIT_BAD_INPUT) if unknown.

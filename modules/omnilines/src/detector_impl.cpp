@@ -42,6 +42,16 @@ uint64 imageKey(const Mat& gray) {
     return h == 0 ? 1 : h;
 }
 
+/** The working-resolution factor of Params::workingScale for an image of @p size: the given
+    one, or the smallest power of two (at most 8) that brings the longer side to
+    Params::maxWorkingSide. */
+int workingFactor(Size size, const LineImageDetector::Params& p) {
+    if (p.workingScale > 0) return p.workingScale;
+    int s = 1;
+    while (s < 8 && std::max(size.width, size.height) > s * p.maxWorkingSide) s *= 2;
+    return s;
+}
+
 void toGray8(const Mat& in, Mat& out) {
     Mat src = in;
     if (src.channels() == 3 || src.channels() == 4) {
@@ -114,6 +124,12 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
   private:
     void checkInputs(InputArray image, int model, Point2d pp, InputArray mask);
     void checkImage(const char* caller, InputArray image, Point2d pp, InputArray mask);
+    //! detect() on gray_ and userMask_ as they are (the working resolution).
+    void detectWorking(int model, Point2d pp, DetectionResult& result);
+    //! gray_ and userMask_ brought to the pyramid level of factor @p scale; the point there.
+    Point2d toWorkingResolution(int scale, Point2d pp);
+    //! A detection on the pyramid level of factor @p scale, in the image's own pixels.
+    void toImagePixels(int scale, Point2d pp, Size fullSize, DetectionResult& result);
     //! Stage 1 for gray_, unless the edges of the same pixels are already in edgeBuffers_.
     void edgesOfGray();
     void finishLines(const ModelEval& m, double R, Point2d pp, DetectionResult& result) const;
@@ -135,6 +151,7 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
     Params params_;
     Mat gray_, userMask_, valid_;
     EdgeBuffers edgeBuffers_;
+    Mat pyramidBuffer_;
     //! imageKey() of the image whose edges edgeBuffers_ holds; 0 = none.
     uint64 edgesKey_ = 0;
     EdgeChains chains_, unfiltered_;
@@ -188,8 +205,18 @@ void LineImageDetectorImpl::edgesOfGray() {
 void LineImageDetectorImpl::findValidArea(InputArray image, Point2d pp, ValidArea& area,
                                           OutputArray valid, InputArray mask) {
     checkImage("findValidArea", image, pp, mask);
+    const Size fullSize = gray_.size();
+    const int scale = workingFactor(fullSize, params_);
+    const Point2d working = toWorkingResolution(scale, pp);
     edgesOfGray();
-    computeValidArea(gray_, edgeBuffers_, userMask_, pp, params_, valid_, area);
+    computeValidArea(gray_, edgeBuffers_, userMask_, working, params_, valid_, area);
+    if (scale > 1) {
+        DetectionResult r;
+        r.validArea = area;
+        chains_.clear();
+        toImagePixels(scale, pp, fullSize, r);
+        area = r.validArea;
+    }
     if (valid.needed()) valid_.copyTo(valid);
 }
 
@@ -254,6 +281,86 @@ void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, Dete
     diagnostics_ = DetectorDiagnostics();
     stage("input");
     checkInputs(image, model, pp, mask);
+    const Size fullSize = gray_.size();
+    const int scale = workingFactor(fullSize, params_);
+    if (scale == 1) {
+        detectWorking(model, pp, result);
+        return;
+    }
+    // The settings in pixels (the hyper focal, the r_vl range) are divided by the scale; the
+    // thresholds and lengths stay: they are for sharp edges, which the level has.
+    const Point2d working = toWorkingResolution(scale, pp);
+    const Params given = params_;
+    params_.hyperFocal /= scale;
+    params_.rvlMin /= scale;
+    params_.rvlMax /= scale;
+    try {
+        detectWorking(model, working, result);
+    } catch (...) {
+        params_ = given;
+        throw;
+    }
+    params_ = given;
+    toImagePixels(scale, pp, fullSize, result);
+}
+
+Point2d LineImageDetectorImpl::toWorkingResolution(int scale, Point2d pp) {
+    if (scale == 1) return pp;
+    // The image halved (cv::pyrDown's 5x5 Gaussian) log2(scale) times, the mask by nearest
+    // neighbour, the point in the level's pixel centres.
+    for (int f = 1; f < scale; f *= 2) {
+        pyrDown(gray_, pyramidBuffer_);
+        std::swap(gray_, pyramidBuffer_);
+    }
+    if (!userMask_.empty()) {
+        resize(userMask_, pyramidBuffer_, gray_.size(), 0, 0, INTER_NEAREST);
+        std::swap(userMask_, pyramidBuffer_);
+    }
+    return Point2d(std::min(std::max((pp.x + 0.5) / scale - 0.5, 0.0), gray_.cols - 1.0),
+                   std::min(std::max((pp.y + 0.5) / scale - 0.5, 0.0), gray_.rows - 1.0));
+}
+
+void LineImageDetectorImpl::toImagePixels(int scale, Point2d pp, Size fullSize,
+                                          DetectionResult& result) {
+    const double s = scale;
+    const auto up = [s](Point2d p) {
+        return Point2d((p.x + 0.5) * s - 0.5, (p.y + 0.5) * s - 0.5);
+    };
+    result.workingScale = s;
+    result.imageSize = fullSize;
+    result.principalPoint = pp;
+    result.hyperFocal = result.model == MODEL_HYPER ? params_.hyperFocal : 0;
+    result.rvl *= s;
+    result.rvlMedian *= s;
+    result.rvlSigma *= s;
+    if (result.rvl > 0) {
+        const CameraModel camera(result.model, result.rvl, pp, result.hyperFocal);
+        result.nativeParameter = camera.nativeParameter();
+        result.xi = camera.xi();
+    }
+    for (DetectedLineImage& l : result.lines) {
+        for (Point2f& q : l.inliers) {
+            const Point2d u = up(Point2d(q));
+            q = Point2f(static_cast<float>(u.x), static_cast<float>(u.y));
+        }
+        l.residual *= s;
+        l.rvl *= s;
+    }
+    ValidArea& a = result.validArea;
+    a.outerCentre = up(a.outerCentre);
+    a.innerCentre = up(a.innerCentre);
+    a.outerRadius *= s;
+    a.innerRadius *= s;
+    a.marginPx *= s;
+    resize(valid_, pyramidBuffer_, fullSize, 0, 0, INTER_NEAREST);
+    std::swap(valid_, pyramidBuffer_);
+    for (size_t i = 0; i < chains_.x.size(); ++i) {
+        chains_.x[i] = static_cast<float>((chains_.x[i] + 0.5) * s - 0.5);
+        chains_.y[i] = static_cast<float>((chains_.y[i] + 0.5) * s - 0.5);
+    }
+}
+
+void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult& result) {
     result = DetectionResult();
     result.model = model;
     result.imageSize = gray_.size();

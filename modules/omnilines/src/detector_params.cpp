@@ -42,6 +42,8 @@ void forEachField(P& p, F&& f) {
     f("reextract", p.reextract);
     f("mergePieces", p.mergePieces);
     f("seed", p.seed);
+    f("workingScale", p.workingScale);
+    f("maxWorkingSide", p.maxWorkingSide);
 }
 
 void readField(const FileNode& node, double& v) {
@@ -107,6 +109,11 @@ void LineImageDetector::Params::validate() const {
             "splitAngleDegrees", "in (0, 180]");
     require(minChainLength >= 5, "minChainLength", ">= 5");
     require(maskMargin >= 0 && maskMargin <= 100, "maskMargin", "in [0, 100]");
+    require(workingScale == 0 || workingScale == 1 || workingScale == 2 || workingScale == 4 ||
+                workingScale == 8,
+            "workingScale", "0 (automatic), 1, 2, 4 or 8");
+    require(maxWorkingSide >= 256 && maxWorkingSide <= 100000, "maxWorkingSide",
+            "in [256, 100000]");
     require(finite(darkThreshold) && darkThreshold >= 0 && darkThreshold <= 255, "darkThreshold",
             "in [0, 255]");
     require(maskPolarity >= MASK_POLARITY_AUTO && maskPolarity <= MASK_ZERO_IS_VALID,

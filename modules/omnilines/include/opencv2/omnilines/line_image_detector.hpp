@@ -202,6 +202,16 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
             chains (a line cut by occluders or by the corners of a checkerboard). */
         CV_PROP_RW bool mergePieces = true;
         CV_PROP_RW int seed = 1;  //!< seed of every random generator
+        // Working resolution
+        /** The detection runs on the pyramid level 2^-k of the image (cv::pyrDown), and every
+            result is reported in the image's own pixels. 0 = automatic: the smallest k for
+            which the longer side is at most maxWorkingSide. The pixel settings above
+            (thresholds, lengths, blur) are for edges one or two pixels wide, which a frame a
+            thousand or two pixels across has; a 12-30 MP frame of the same optics has edges
+            several pixels wide, on which they fail (issue 13, item 8). 1, 2, 4, 8: that
+            factor. */
+        CV_PROP_RW int workingScale = 0;
+        CV_PROP_RW int maxWorkingSide = 1600;  //!< of the automatic working scale, pixels
 
         //! Reads the fields present in @p node (others keep their value); validates them.
         void read(const FileNode& node);
