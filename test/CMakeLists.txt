@@ -4,6 +4,9 @@
 include(Catch)
 
 file(GLOB omnilines_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# test_model_registry.cpp adds an eighth camera model to the registry: its own runner keeps the
+# main suite on the seven built-in ones.
+list(REMOVE_ITEM omnilines_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_model_registry.cpp)
 # Two self-contained pieces of the CLI are unit-tested directly: the portable FileStorage text
 # (storage_document.cpp) and the progress printer (progress.cpp).
 add_executable(omnilines_tests test_main.cpp test_support.cpp cli_runner.cpp
@@ -24,6 +27,12 @@ if(TARGET omnicalib)
 endif()
 catch_discover_tests(omnilines_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit
                      SKIP_REGULAR_EXPRESSION "\\[SKIPPED\\]")
+add_executable(omnilines_registry_tests test_main.cpp test_model_registry.cpp)
+target_link_libraries(omnilines_registry_tests PRIVATE omnilines::omnilines Catch2::Catch2
+                      Eigen3::Eigen ${OpenCV_LIBS} omnilines_build_flags)
+target_include_directories(omnilines_registry_tests PRIVATE
+                           ${PROJECT_SOURCE_DIR}/modules/omnilines/src)
+catch_discover_tests(omnilines_registry_tests TEST_PREFIX "registry: " PROPERTIES LABELS unit)
 # The soak tests (Catch2 tag [soak], hidden from the run above) run only when asked for:
 # `ctest -C soak -L soak` (a test restricted to the configuration "soak" is not run otherwise).
 add_test(NAME soak_detection_2000_frames COMMAND omnilines_tests "[soak]"

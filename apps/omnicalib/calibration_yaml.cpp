@@ -147,11 +147,12 @@ CalibrationFile readCalibrationYaml(const std::string& path) {
         }
         const cv::Point2d pp = r.pair("principal_point", kMaxSide, false);
         using cv::omnilines::CameraModel;
-        if (type == cv::omnilines::MODEL_PERSPECTIVE) {
-            out.camera = CameraModel::perspective(r.number("focal", 1, kMaxParameter), pp);
+        if (!cv::omnilines::cameraModelHasRvl(type)) {
+            out.camera =
+                CameraModel::fromNativeParameter(type, r.number("focal", 1, kMaxParameter), pp);
         } else {
             const double rvl = r.number("r_vl", 1, kMaxParameter);
-            const double f = type == cv::omnilines::MODEL_HYPER
+            const double f = cv::omnilines::cameraModelNeedsHyperFocal(type)
                                  ? r.number("hyper_focal", 1, kMaxParameter)
                                  : 0.0;
             out.camera = CameraModel(type, rvl, pp, f);

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -57,30 +58,70 @@ double requireRange(double value, double lo, double hi, const std::string& what)
 
 std::string modelNameList(int set) {
     std::string names;
-    for (const std::string& m : cv::omnilines::cameraModelNames()) {
-        if (set != MODELS_ALL && m == "perspective") continue;
-        names += (names.empty() ? "" : ", ") + m;
+    for (int t = 0; t < cv::omnilines::cameraModelCount(); ++t) {
+        if (set != MODELS_ALL && !cv::omnilines::cameraModelHasRvl(t)) continue;
+        names += (names.empty() ? "" : ", ") + cv::omnilines::cameraModelName(t);
     }
     if (set == MODELS_WITH_RVL_OR_AUTO) names += ", auto";
     return names;
 }
 
+std::string modelAliasNote() {
+    std::string note;
+    for (int t = 0; t < cv::omnilines::cameraModelCount(); ++t)
+        for (const std::string& a : cv::omnilines::cameraModelAliases(t))
+            note += (note.empty() ? "" : "; ") + a + " is " + cv::omnilines::cameraModelName(t);
+    return note;
+}
+
+//! The auto candidates as families ("para/stereographic, equiangular, ..., and hyper only with
+//! --hyper-focal"), in the order selectCameraModel() runs them.
+static std::string autoCandidateList() {
+    using namespace cv::omnilines;
+    std::vector<std::string> families, members, needFocal;
+    for (int t = 0; t < cameraModelCount(); ++t) {
+        if (!cameraModelHasRvl(t)) continue;
+        if (cameraModelNeedsHyperFocal(t)) {
+            needFocal.push_back(cameraModelName(t));
+            continue;
+        }
+        const std::string family = cameraModelFamily(t);
+        const auto it = std::find(families.begin(), families.end(), family);
+        if (it == families.end()) {
+            families.push_back(family);
+            members.push_back(cameraModelName(t));
+        } else {
+            members[it - families.begin()] += "/" + cameraModelName(t);
+        }
+    }
+    std::string list;
+    for (const std::string& m : members) list += (list.empty() ? "" : ", ") + m;
+    for (const std::string& m : needFocal) list += ", and " + m + " only with --hyper-focal";
+    return list;
+}
+
+std::string modelHelp(int set) {
+    std::string help = "camera model: " + modelNameList(set) + " (" + modelAliasNote();
+    if (set == MODELS_WITH_RVL_OR_AUTO)
+        help += "; auto: chosen by a penalised residual among " + autoCandidateList();
+    return help + ")";
+}
+
 int parseModel(const std::string& name, int set) {
-    const std::string valid = " (valid: " + modelNameList(set) + "; equidistant is equiangular)";
+    const std::string valid = " (valid: " + modelNameList(set) + "; " + modelAliasNote() + ")";
     if (name == "auto") {
         if (set == MODELS_WITH_RVL_OR_AUTO) return kAutoModel;
         badInput("--model auto is not available for this command" + valid);
     }
-    // cv::fisheye, Kalibr (pinhole-equi) and COLMAP call r = f theta "equidistant".
-    if (name == "equidistant") return cv::omnilines::MODEL_EQUIANGULAR;
-    for (const std::string& m : cv::omnilines::cameraModelNames()) {
-        if (m != name) continue;
-        const int type = cv::omnilines::cameraModelFromName(m);
-        if (set != MODELS_ALL && type == cv::omnilines::MODEL_PERSPECTIVE)
-            badInput("--model perspective has no r_vl to estimate" + valid);
-        return type;
+    int type = -1;
+    try {
+        type = cv::omnilines::cameraModelFromName(name);  // names and aliases of the registry
+    } catch (const cv::Exception&) {
+        badInput("unknown camera model '" + name + "'" + valid);
     }
-    badInput("unknown camera model '" + name + "'" + valid);
+    if (set != MODELS_ALL && !cv::omnilines::cameraModelHasRvl(type))
+        badInput("--model " + name + " has no r_vl to estimate" + valid);
+    return type;
 }
 
 cv::Mat readImageFile(const std::string& path, int flags) {

@@ -51,6 +51,10 @@ enum ModelNames {
 };
 //! The names of @p set as a help text or an error lists them ("para, hyper, ...").
 std::string modelNameList(int set);
+//! The aliases of the registry's models ("equidistant is equiangular").
+std::string modelAliasNote();
+//! The --model help of a command taking the names of @p set, generated from the registry.
+std::string modelHelp(int set);
 /** @brief The model id of a command-line model name of @p set: a CameraModelType, or kAutoModel
     for auto. `equidistant` (the name cv::fisheye, Kalibr and COLMAP use for r = f theta) is
     equiangular. CliError(EXIT_BAD_INPUT) listing the names of @p set otherwise. */

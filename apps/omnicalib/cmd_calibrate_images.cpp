@@ -313,10 +313,7 @@ void setup(CLI::App& app) {
         "line-images in every image, one joint robust refinement, disagreeing images rejected");
     sub->add_option("IMAGE", o->inputs, "two or more images of one camera, or folders of them")
         ->required();
-    sub->add_option(
-           "--model", o->model,
-           "camera model: " + modelNameList(MODELS_WITH_RVL) + " (equidistant is equiangular)")
-        ->required();
+    sub->add_option("--model", o->model, modelHelp(MODELS_WITH_RVL))->required();
     sub->add_option("--principal-point", o->principalPoint,
                     "U,V in pixels, kept fixed (default: estimated as by detect in the first "
                     "image with line-images, then refined jointly over all images; "

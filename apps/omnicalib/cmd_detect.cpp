@@ -185,12 +185,7 @@ void setup(CLI::App& app) {
         "--shard", o->shard,
         "batch: I/N, process only the sorted inputs k with k mod N = I (0 <= I < N), for job "
         "arrays; the summary is then summary-I-of-N.csv");
-    sub->add_option("--model", o->model,
-                    "camera model: " + modelNameList(MODELS_WITH_RVL_OR_AUTO) +
-                        " (equidistant is equiangular; auto: chosen by a penalised residual among "
-                        "para/stereographic, equiangular, orthographic, equisolid, and hyper only "
-                        "with --hyper-focal)")
-        ->required();
+    sub->add_option("--model", o->model, modelHelp(MODELS_WITH_RVL_OR_AUTO))->required();
     sub->add_option("--principal-point", o->principalPoint,
                     "U,V in pixels (default: estimated from the line-images, started from the "
                     "valid-area circle and the image centre; principal_point_status tells "

@@ -19,54 +19,39 @@ struct ModelsOptions {
     double radius = 0;
 };
 
-const char* describeModel(int type) {
-    switch (type) {
-        case cv::omnilines::MODEL_PERSPECTIVE:
-            return "r = f tan(phi)            own parameter: f";
-        case cv::omnilines::MODEL_PARA:
-            return "parabolic mirror          own parameter: f p = r_vl / 2";
-        case cv::omnilines::MODEL_HYPER:
-            return "hyperbolic mirror         needs --hyper-focal f; xi = cos(chi)";
-        case cv::omnilines::MODEL_EQUIANGULAR:
-            return "r = f phi                 own parameter: f = 2 r_vl / pi";
-        case cv::omnilines::MODEL_STEREOGRAPHIC:
-            return "r = 2 f tan(phi/2)        own parameter: f = r_vl / 2";
-        case cv::omnilines::MODEL_ORTHOGRAPHIC:
-            return "r = f sin(phi)            own parameter: f = r_vl";
-        case cv::omnilines::MODEL_EQUISOLID:
-            return "r = 2 f sin(phi/2)        own parameter: f = r_vl / sqrt(2)";
-        default:
-            return "";
-    }
-}
-
 void run(const ModelsOptions& o) {
     using namespace cv::omnilines;
     if (o.model.empty()) {
         std::printf("Camera models (names as --model takes them):\n");
-        for (int t = 0; t < CAMERA_MODEL_COUNT; ++t)
-            std::printf("  %-14s %s\n", cameraModelName(t).c_str(), describeModel(t));
+        for (int t = 0; t < cameraModelCount(); ++t)
+            std::printf("  %-14s %s\n", cameraModelName(t).c_str(),
+                        cameraModelDescription(t).c_str());
         std::printf(
             "\nEvery model but perspective is parameterised by r_vl, the radius in pixels of the\n"
             "image of the vanishing line (the rays at 90 degrees from the axis).\n"
-            "Convert with: omnicalib models --model NAME --rvl R  (or --native F)\n"
-            "equidistant (the name of cv::fisheye, Kalibr and COLMAP for r = f phi) is "
-            "equiangular.\n");
+            "Convert with: omnicalib models --model NAME --rvl R  (or --native F)\n");
+        // The aliases, e.g. equidistant: the name of cv::fisheye, Kalibr and COLMAP for r = f phi.
+        for (int t = 0; t < cameraModelCount(); ++t)
+            for (const std::string& a : cameraModelAliases(t))
+                std::printf("%s is %s.\n", a.c_str(), cameraModelName(t).c_str());
         return;
     }
     const int type = parseModel(o.model);
     if ((o.rvl > 0) == (o.native > 0)) badInput("give exactly one of --rvl and --native");
-    if (type == MODEL_HYPER && !(o.hyperFocal > 0))
-        badInput("the hyper model needs --hyper-focal F > 0");
+    const bool hasRvl = cameraModelHasRvl(type), needsFocal = cameraModelNeedsHyperFocal(type);
+    const std::string name = cameraModelName(type);
+    if (needsFocal && !(o.hyperFocal > 0))
+        badInput("the " + name + " model needs --hyper-focal F > 0");
     CameraModel cam;
     try {
-        if (type == MODEL_PERSPECTIVE) {
-            if (o.rvl > 0) badInput("a perspective camera has no finite r_vl: give --native F");
-            cam = CameraModel::perspective(o.native, cv::Point2d(0, 0));
+        if (!hasRvl) {
+            if (o.rvl > 0) badInput("a " + name + " camera has no finite r_vl: give --native F");
+            cam = CameraModel::fromNativeParameter(type, o.native, cv::Point2d(0, 0));
         } else if (o.rvl > 0) {
             cam = CameraModel(type, o.rvl, cv::Point2d(0, 0), o.hyperFocal);
-        } else if (type == MODEL_HYPER) {
-            badInput("for hyper give --rvl and --hyper-focal (its own parameters are f and xi)");
+        } else if (needsFocal) {
+            badInput("for " + name +
+                     " give --rvl and --hyper-focal (its own parameters are f and xi)");
         } else {
             cam = CameraModel::fromNativeParameter(type, o.native, cv::Point2d(0, 0));
         }
@@ -74,10 +59,9 @@ void run(const ModelsOptions& o) {
         badInput(e.err);
     }
     std::printf("model: %s\n", cam.name().c_str());
-    if (type != MODEL_PERSPECTIVE) std::printf("r_vl: %.6f\n", cam.rvl());
+    if (hasRvl) std::printf("r_vl: %.6f\n", cam.rvl());
     std::printf("own_parameter: %.6f\n", cam.nativeParameter());
-    if (type == MODEL_HYPER)
-        std::printf("hyper_focal: %.6f\nxi: %.9f\n", cam.hyperFocal(), cam.xi());
+    if (needsFocal) std::printf("hyper_focal: %.6f\nxi: %.9f\n", cam.hyperFocal(), cam.xi());
     if (std::isfinite(cam.K1())) std::printf("K1: %.9f\nK2: %.9f\n", cam.K1(), cam.K2());
     std::printf("max_field_of_view_deg: %.3f\n", 2 * cam.maxElevation() * 180 / CV_PI);
     if (o.radius > 0) {

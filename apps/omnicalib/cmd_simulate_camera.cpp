@@ -13,9 +13,7 @@ namespace omnicalib {
 using namespace cv::omnilines;
 
 void addSimCameraOptions(CLI::App* sub, SimCameraOptions& o) {
-    sub->add_option("--model", o.model,
-                    "camera model: " + modelNameList(MODELS_ALL) + " (equidistant is equiangular)")
-        ->required();
+    sub->add_option("--model", o.model, modelHelp(MODELS_ALL))->required();
     o.rvl = 0;
     o.rvlOption = sub->add_option(
         "--rvl", o.rvl,
@@ -48,21 +46,22 @@ SimCamera resolveSimCamera(const SimCameraOptions& o) {
     const bool haveFocal = o.focalOption && o.focalOption->count() > 0;
     if (haveRvl && !(std::isfinite(o.rvl) && o.rvl > 0 && o.rvl <= 1e6))
         badInput("--rvl must be a finite number in (0, 1e6] pixels");
-    if (haveHyper && type != MODEL_HYPER) badInput("--hyper-focal is only for the hyper model");
+    const bool hasRvl = cameraModelHasRvl(type), needsFocal = cameraModelNeedsHyperFocal(type);
+    if (haveHyper && !needsFocal) badInput("--hyper-focal is only for the hyper model");
     if (haveHyper && !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e6))
         badInput("--hyper-focal must be a finite number in (0, 1e6] pixels");
-    if (haveFocal && type != MODEL_PERSPECTIVE)
+    if (haveFocal && hasRvl)
         badInput("--focal is only for the perspective model (the others take --rvl)");
     if (haveFocal && !(std::isfinite(o.focal) && o.focal > 0 && o.focal <= 1e6))
         badInput("--focal must be a finite number in (0, 1e6] pixels");
-    if (type == MODEL_PERSPECTIVE) {
+    if (!hasRvl) {
         if (haveRvl) badInput("a perspective camera has no finite r_vl: give --focal F");
-        s.camera = CameraModel::perspective(haveFocal ? o.focal : 0.5 * halfDiagonal, pp);
+        s.camera =
+            CameraModel::fromNativeParameter(type, haveFocal ? o.focal : 0.5 * halfDiagonal, pp);
         return s;
     }
     const double rvl = haveRvl ? o.rvl : 0.7 * halfDiagonal;
-    s.camera =
-        CameraModel(type, rvl, pp, type == MODEL_HYPER ? (haveHyper ? o.hyperFocal : rvl) : 0);
+    s.camera = CameraModel(type, rvl, pp, needsFocal ? (haveHyper ? o.hyperFocal : rvl) : 0);
     return s;
 }
 

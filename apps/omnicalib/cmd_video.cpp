@@ -292,10 +292,7 @@ void setup(CLI::App& app) {
     sub->add_option("input", o->input,
                     "a video file, or an image-sequence pattern such as frames/%04d.png")
         ->required();
-    sub->add_option(
-           "--model", o->model,
-           "camera model: " + modelNameList(MODELS_WITH_RVL) + " (equidistant is equiangular)")
-        ->required();
+    sub->add_option("--model", o->model, modelHelp(MODELS_WITH_RVL))->required();
     sub->add_option("--principal-point", o->principalPoint,
                     "U,V in pixels (default: estimated once, as by detect, in the first frame "
                     "with line-images, then fixed; the CSV and the summary record it and its "

@@ -3,6 +3,7 @@
 #include "opencv2/omnilines/camera_model.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "camera_models.hpp"
 
@@ -11,21 +12,60 @@ namespace omnilines {
 
 namespace models {
 
-template <class M>
-static ModelOps makeOps(int mirrorSign, bool radiusIsClosed) {
-    return ModelOps{&M::radius,       &M::elevation, &M::alpha,  &M::dAlpha,    &M::d2Alpha,
-                    &M::maxElevation, &M::native,    mirrorSign, radiusIsClosed};
+//! The registry: one table per model, each allocated once so that the pointers ModelEval holds
+//! stay valid when a model is added.
+static std::vector<std::unique_ptr<ModelOps> >& registry() {
+    static std::vector<std::unique_ptr<ModelOps> > table = [] {
+        std::vector<std::unique_ptr<ModelOps> > t;
+        for (const ModelOps& m : BuiltinModels::tables()) {
+            CV_Assert(m.id == static_cast<int>(t.size()));  // ids follow the list
+            t.emplace_back(new ModelOps(m));
+        }
+        CV_Assert(t.size() == static_cast<size_t>(CAMERA_MODEL_COUNT));
+        return t;
+    }();
+    return table;
+}
+
+bool isRegistered(int type) {
+    return type >= 0 && type < modelCount();
+}
+
+int modelCount() {
+    return static_cast<int>(registry().size());
 }
 
 const ModelOps& modelOps(int type) {
-    static const ModelOps table[CAMERA_MODEL_COUNT] = {
-        makeOps<Perspective>(+1, false),   makeOps<Para>(-1, false),
-        makeOps<Hyper>(-1, false),         makeOps<Equiangular>(+1, false),
-        makeOps<Stereographic>(+1, false), makeOps<Orthographic>(+1, true),
-        makeOps<Equisolid>(+1, false),
-    };
-    CV_Assert(type >= 0 && type < CAMERA_MODEL_COUNT);
-    return table[type];
+    const std::vector<std::unique_ptr<ModelOps> >& r = registry();
+    if (static_cast<size_t>(type) >= r.size())
+        CV_Error_(Error::StsBadArg, ("unknown camera model id %d", type));
+    return *r[type];
+}
+
+int registerModel(ModelOps ops) {
+    ops.id = modelCount();
+    for (const std::unique_ptr<ModelOps>& m : registry())
+        if (std::string(m->name) == ops.name)
+            CV_Error(Error::StsBadArg,
+                     std::string("registerModel: '") + ops.name + "' is already a camera model");
+    registry().emplace_back(new ModelOps(ops));
+    return ops.id;
+}
+
+//! The aliases of a table, split at the commas.
+static std::vector<std::string> aliasesOf(const ModelOps& m) {
+    std::vector<std::string> out;
+    std::string current;
+    for (const char* c = m.aliases; *c; ++c) {
+        if (*c == ',') {
+            if (!current.empty()) out.push_back(current);
+            current.clear();
+        } else if (*c != ' ') {
+            current += *c;
+        }
+    }
+    if (!current.empty()) out.push_back(current);
+    return out;
 }
 
 }  // namespace models
@@ -33,26 +73,49 @@ const ModelOps& modelOps(int type) {
 using models::kInf;
 using models::kPi;
 
-static const char* const kModelNames[CAMERA_MODEL_COUNT] = {
-    "perspective", "para", "hyper", "equiangular", "stereographic", "orthographic", "equisolid"};
+int cameraModelCount() {
+    return models::modelCount();
+}
 
 std::string cameraModelName(int type) {
-    if (type < 0 || type >= CAMERA_MODEL_COUNT)
-        CV_Error_(Error::StsBadArg, ("unknown camera model id %d", type));
-    return kModelNames[type];
+    return models::modelOps(type).name;
+}
+
+std::vector<std::string> cameraModelAliases(int type) {
+    return models::aliasesOf(models::modelOps(type));
+}
+
+std::string cameraModelDescription(int type) {
+    const models::ModelOps& m = models::modelOps(type);
+    std::string formula = m.formula;
+    if (formula.size() < 25) formula.resize(25, ' ');
+    return formula + " " + m.parameter;
 }
 
 int cameraModelFromName(const std::string& name) {
-    for (int i = 0; i < CAMERA_MODEL_COUNT; ++i)
-        if (name == kModelNames[i]) return i;
+    for (int i = 0; i < models::modelCount(); ++i) {
+        if (name == models::modelOps(i).name) return i;
+        for (const std::string& a : cameraModelAliases(i))
+            if (name == a) return i;
+    }
     std::string valid;
-    for (int i = 0; i < CAMERA_MODEL_COUNT; ++i)
-        valid += (i ? ", " : "") + std::string(kModelNames[i]);
+    for (int i = 0; i < models::modelCount(); ++i)
+        valid += (i ? ", " : "") + std::string(models::modelOps(i).name);
     CV_Error(Error::StsBadArg, "unknown camera model '" + name + "' (valid: " + valid + ")");
 }
 
 std::vector<std::string> cameraModelNames() {
-    return std::vector<std::string>(kModelNames, kModelNames + CAMERA_MODEL_COUNT);
+    std::vector<std::string> names;
+    for (int i = 0; i < models::modelCount(); ++i) names.push_back(models::modelOps(i).name);
+    return names;
+}
+
+bool cameraModelHasRvl(int type) {
+    return models::modelOps(type).hasRvl;
+}
+
+bool cameraModelNeedsHyperFocal(int type) {
+    return models::modelOps(type).needsFocal;
 }
 
 CameraModel::CameraModel()
@@ -60,24 +123,22 @@ CameraModel::CameraModel()
 
 CameraModel::CameraModel(int type, double rvl, Point2d principalPoint, double hyperFocal)
     : type_(type), rvl_(rvl), principalPoint_(principalPoint), hyperFocal_(0) {
-    if (type < 0 || type >= CAMERA_MODEL_COUNT)
-        CV_Error_(Error::StsBadArg, ("unknown camera model id %d", type));
+    const models::ModelOps& m = models::modelOps(type);  // throws for an unknown id
     if (!std::isfinite(principalPoint.x) || !std::isfinite(principalPoint.y))
         CV_Error(Error::StsBadArg, "the principal point must be finite");
-    if (type == MODEL_PERSPECTIVE) {
+    if (!m.hasRvl) {
         if (!(std::isfinite(hyperFocal) && hyperFocal > 0))
-            CV_Error(Error::StsBadArg, "a perspective camera needs a finite focal length > 0");
+            CV_Error_(Error::StsBadArg, ("a %s camera needs a finite focal length > 0", m.name));
         rvl_ = kInf;
         hyperFocal_ = hyperFocal;
         return;
     }
     if (!(std::isfinite(rvl) && rvl > 0))
         CV_Error_(Error::StsBadArg, ("r_vl must be finite and > 0 (got %g)", rvl));
-    if (type == MODEL_HYPER) {
+    if (m.needsFocal) {
         if (!(std::isfinite(hyperFocal) && hyperFocal > 0))
-            CV_Error_(
-                Error::StsBadArg,
-                ("a hypercatadioptric camera needs a finite focal f > 0 (got %g)", hyperFocal));
+            CV_Error_(Error::StsBadArg,
+                      ("a %s camera needs a finite focal f > 0 (got %g)", m.name, hyperFocal));
         hyperFocal_ = hyperFocal;
     }
 }
@@ -91,27 +152,8 @@ CameraModel CameraModel::fromNativeParameter(int type, double native, Point2d pr
     if (!(std::isfinite(native) && native > 0))
         CV_Error_(Error::StsBadArg,
                   ("the model parameter must be finite and > 0 (got %g)", native));
-    switch (type) {
-        case MODEL_PERSPECTIVE:
-            return perspective(native, principalPoint);
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-            return CameraModel(type, 2 * native, principalPoint);
-        case MODEL_EQUIANGULAR:
-            return CameraModel(type, native * kPi / 2, principalPoint);
-        case MODEL_ORTHOGRAPHIC:
-            return CameraModel(type, native, principalPoint);
-        case MODEL_EQUISOLID:
-            return CameraModel(type, std::sqrt(2.0) * native, principalPoint);
-        case MODEL_HYPER: {
-            if (!(xi > 0 && xi < 1))
-                CV_Error_(Error::StsBadArg, ("hyper needs 0 < xi < 1 (got %g)", xi));
-            // xi = cos(chi), r_vl = f tan(chi)  [BC Table 2]
-            return CameraModel(type, native * std::sqrt(1 - xi * xi) / xi, principalPoint, native);
-        }
-        default:
-            CV_Error_(Error::StsBadArg, ("unknown camera model id %d", type));
-    }
+    const models::ModelParams p = models::modelOps(type).fromNative(native, xi);
+    return CameraModel(type, p.R, principalPoint, p.f);
 }
 
 CameraModel CameraModel::withRvl(double rvl) const {
@@ -130,7 +172,7 @@ int CameraModel::mirrorSign() const {
     return models::modelOps(type_).mirrorSign;
 }
 bool CameraModel::isCatadioptric() const {
-    return type_ == MODEL_PARA || type_ == MODEL_HYPER;
+    return models::modelOps(type_).catadioptric;
 }
 
 double CameraModel::nativeParameter() const {
@@ -138,15 +180,7 @@ double CameraModel::nativeParameter() const {
 }
 
 double CameraModel::xi() const {
-    switch (type_) {
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-            return 1.0;
-        case MODEL_HYPER:
-            return models::Hyper::xi(paramsOf(rvl_, hyperFocal_));
-        default:
-            return 0.0;
-    }
+    return models::modelOps(type_).xi(paramsOf(rvl_, hyperFocal_));
 }
 
 double CameraModel::alpha(double r) const {
@@ -159,13 +193,15 @@ double CameraModel::d2Alpha(double r) const {
     return models::modelOps(type_).d2Alpha(r, paramsOf(rvl_, hyperFocal_));
 }
 
+// K1 and K2 are evaluated from alpha', alpha'' at r_vl (not the model's Table 5 constants the
+// solvers use) so that they check the derivatives; infinite where Table 5 has no finite value.
 double CameraModel::K1() const {
-    if (type_ == MODEL_ORTHOGRAPHIC || type_ == MODEL_PERSPECTIVE) return kInf;
+    if (!std::isfinite(models::modelOps(type_).K1(paramsOf(rvl_, hyperFocal_)))) return kInf;
     return dAlpha(rvl_);
 }
 
 double CameraModel::K2() const {
-    if (type_ == MODEL_ORTHOGRAPHIC || type_ == MODEL_PERSPECTIVE) return kInf;
+    if (!std::isfinite(models::modelOps(type_).K1(paramsOf(rvl_, hyperFocal_)))) return kInf;
     return d2Alpha(rvl_) * rvl_;
 }
 
@@ -174,17 +210,7 @@ double CameraModel::maxElevation() const {
 }
 
 double CameraModel::maxRadius() const {
-    const models::ModelOps& ops = models::modelOps(type_);
-    const models::ModelParams p = paramsOf(rvl_, hyperFocal_);
-    switch (type_) {
-        case MODEL_PERSPECTIVE:
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-        case MODEL_HYPER:
-            return kInf;
-        default:
-            return ops.radius(ops.maxElevation(p), p);
-    }
+    return models::modelOps(type_).maxRadius(paramsOf(rvl_, hyperFocal_));
 }
 
 double CameraModel::elevationFromRadius(double r) const {
@@ -234,13 +260,14 @@ bool CameraModel::rayToPixel(const Vec3d& ray, Point2d& pixel) const {
 }
 
 void CameraModel::write(FileStorage& fs) const {
+    const models::ModelOps& m = models::modelOps(type_);
     fs << "model" << name();
-    if (type_ == MODEL_PERSPECTIVE)
+    if (!m.hasRvl)
         fs << "focal" << hyperFocal_;
     else
         fs << "r_vl" << rvl_;
     fs << "principal_point" << std::vector<double>{principalPoint_.x, principalPoint_.y};
-    if (type_ == MODEL_HYPER) fs << "hyper_focal" << hyperFocal_;
+    if (m.hasRvl && m.needsFocal) fs << "hyper_focal" << hyperFocal_;
 }
 
 void CameraModel::read(const FileNode& node) {
@@ -261,10 +288,11 @@ void CameraModel::read(const FileNode& node) {
                      std::string("camera model: missing or non-numeric '") + key + "'");
         return static_cast<double>(n);
     };
-    if (type == MODEL_PERSPECTIVE) {
-        *this = perspective(number("focal"), Point2d(pp[0], pp[1]));
+    const models::ModelOps& m = models::modelOps(type);
+    if (!m.hasRvl) {
+        *this = CameraModel(type, kInf, Point2d(pp[0], pp[1]), number("focal"));
     } else {
-        const double f = type == MODEL_HYPER ? number("hyper_focal") : 0.0;
+        const double f = m.needsFocal ? number("hyper_focal") : 0.0;
         *this = CameraModel(type, number("r_vl"), Point2d(pp[0], pp[1]), f);
     }
 }

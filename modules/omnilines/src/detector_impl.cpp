@@ -113,7 +113,7 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
 
 void LineImageDetectorImpl::checkInputs(InputArray image, int model, Point2d pp, InputArray mask) {
     if (image.empty()) CV_Error(Error::StsBadArg, "LineImageDetector::detect: empty image");
-    if (model < 0 || model >= CAMERA_MODEL_COUNT)
+    if (model < 0 || model >= cameraModelCount())
         CV_Error_(Error::StsBadArg,
                   ("LineImageDetector::detect: unknown camera model id %d", model));
     if (model == MODEL_PERSPECTIVE)

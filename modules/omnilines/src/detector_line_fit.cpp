@@ -18,8 +18,7 @@ ModelEval::ModelEval(int modelType, double f)
 }
 
 double ModelEval::maxRadius(double R) const {
-    const models::ModelParams p = params(R);
-    const double r = ops->radius(ops->maxElevation(p), p);
+    const double r = ops->maxRadius(params(R));
     return std::isfinite(r) && r > 0 && r < 1e12 ? r : models::kInf;
 }
 
@@ -30,106 +29,21 @@ double ModelEval::maxFitRadius(double R) const {
     return std::isfinite(r) && r > 0 && r < 1e12 ? r : models::kInf;
 }
 
+// Both are the model's own jet (camera_models.hpp), which shares its sines and roots between
+// alpha and its derivatives; alphaSlope skips alpha''.
 void ModelEval::alphaSlope(double r, double R, double& alpha, double& k) const {
-    switch (type) {
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-            // alpha = r^2 / (2R) - R / 2, alpha' = r / R
-            alpha = r * r / (2 * R) - R / 2;
-            k = 1 / R;
-            return;
-        case MODEL_ORTHOGRAPHIC: {
-            // alpha = -sqrt(R^2 - r^2), alpha' = r / sqrt(R^2 - r^2)
-            const double q = std::sqrt(R * R - r * r);
-            alpha = -q;
-            k = 1 / q;
-            return;
-        }
-        case MODEL_EQUISOLID: {
-            // F = sqrt2 R: alpha = (2r^2 - F^2) / (2 sqrt(F^2 - r^2)),
-            // alpha' = r (3F^2 - 2r^2) / (2 (F^2 - r^2)^(3/2))
-            const double F2 = 2 * R * R, q = F2 - r * r, sq = std::sqrt(q);
-            alpha = (2 * r * r - F2) / (2 * sq);
-            k = (3 * F2 - 2 * r * r) / (2 * q * sq);
-            return;
-        }
-        case MODEL_HYPER: {
-            // alpha = f (sqrt(r^2 + f^2) - sqrt(R^2 + f^2)) / R, alpha' = f r / (R sqrt(r^2+f^2))
-            const double f = hyperFocal, q = std::sqrt(r * r + f * f);
-            alpha = f * (q - std::sqrt(R * R + f * f)) / R;
-            k = f / (R * q);
-            return;
-        }
-        case MODEL_EQUIANGULAR: {
-            // f = 2R / pi, x = r / f: alpha = -f x cot x, alpha' = -cot x + x / sin^2 x
-            const double f = 2 * R / models::kPi, x = r / f;
-            if (x > 1e-4) {
-                const double sn = std::sin(x), cs = std::cos(x);
-                alpha = -f * x * cs / sn;
-                k = (-cs / sn + x / (sn * sn)) / r;
-                return;
-            }
-            break;
-        }
-        default:
-            break;
-    }
-    const models::ModelParams p = params(R);
-    alpha = ops->alpha(r, p);
-    k = r > 1e-9 ? ops->dAlpha(r, p) / r : ops->d2Alpha(0.0, p);
+    models::AlphaJet j;
+    ops->slope(r, params(R), j);
+    alpha = j.alpha;
+    k = j.k;
 }
 
 void ModelEval::alphaDerivatives(double r, double R, double& alpha, double& d1, double& d2) const {
-    switch (type) {
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-            alpha = r * r / (2 * R) - R / 2;
-            d1 = r / R;
-            d2 = 1 / R;
-            return;
-        case MODEL_ORTHOGRAPHIC: {
-            // alpha'' = R^2 / (R^2 - r^2)^(3/2)
-            const double q = std::sqrt(R * R - r * r);
-            alpha = -q;
-            d1 = r / q;
-            d2 = R * R / (q * q * q);
-            return;
-        }
-        case MODEL_EQUISOLID: {
-            // alpha'' = 3 F^4 / (2 (F^2 - r^2)^(5/2)), F^2 = 2 R^2
-            const double F2 = 2 * R * R, q = F2 - r * r, sq = std::sqrt(q);
-            alpha = (2 * r * r - F2) / (2 * sq);
-            d1 = r * (3 * F2 - 2 * r * r) / (2 * q * sq);
-            d2 = 3 * F2 * F2 / (2 * q * q * sq);
-            return;
-        }
-        case MODEL_HYPER: {
-            // alpha'' = f^3 / (R (r^2 + f^2)^(3/2))
-            const double f = hyperFocal, q = std::sqrt(r * r + f * f);
-            alpha = f * (q - std::sqrt(R * R + f * f)) / R;
-            d1 = f * r / (R * q);
-            d2 = f * f * f / (R * q * q * q);
-            return;
-        }
-        case MODEL_EQUIANGULAR: {
-            // alpha'' = 2 (1 - x cot x) / (f sin^2 x)
-            const double f = 2 * R / models::kPi, x = r / f;
-            if (x > 1e-4) {
-                const double sn = std::sin(x), cs = std::cos(x), cot = cs / sn;
-                alpha = -f * x * cot;
-                d1 = -cot + x / (sn * sn);
-                d2 = 2 * (1 - x * cot) / (f * sn * sn);
-                return;
-            }
-            break;
-        }
-        default:
-            break;
-    }
-    const models::ModelParams p = params(R);
-    alpha = ops->alpha(r, p);
-    d1 = ops->dAlpha(r, p);
-    d2 = ops->d2Alpha(r, p);
+    models::AlphaJet j;
+    ops->jet(r, params(R), j);
+    alpha = j.alpha;
+    d1 = j.d1;
+    d2 = j.d2;
 }
 
 void computeRays(const ModelEval& model, double R, const float* x, const float* y,
@@ -141,21 +55,24 @@ void computeRays(const ModelEval& model, double R, const float* x, const float* 
     rays.k.resize(n);
     rays.valid.resize(n);
     const double rMax = model.maxRadius(R);
+    // Radii first (into az), then alpha and k of all of them in one call of the model's batch.
     for (size_t i = 0; i < n; ++i) {
         const double cx = x[idx[i]] - pp.x, cy = y[idx[i]] - pp.y;
         const double r = std::sqrt(cx * cx + cy * cy);
         rays.ax[i] = cx;
         rays.ay[i] = model.sign * cy;
-        if (!(r < rMax * (1 - 1e-9))) {
+        rays.valid[i] = r < rMax * (1 - 1e-9);
+        rays.az[i] = rays.valid[i] ? r : 0.0;
+    }
+    model.ops->slopes(rays.az.data(), static_cast<int>(n), model.params(R), rays.az.data(),
+                      rays.k.data());
+    for (size_t i = 0; i < n; ++i) {
+        if (!rays.valid[i]) {
             rays.az[i] = rays.k[i] = 0;
-            rays.valid[i] = 0;
             continue;
         }
         // ray (x, s y, -alpha(r)); k = alpha'(r) / r -> alpha''(0) at the centre [BC eq 21-22]
-        double alpha, k;
-        model.alphaSlope(r, R, alpha, k);
-        rays.az[i] = -alpha;
-        rays.k[i] = k;
+        rays.az[i] = -rays.az[i];
         rays.valid[i] = std::isfinite(rays.az[i]) && std::isfinite(rays.k[i]);
     }
 }
@@ -294,7 +211,7 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
     // Every point must stay inside the fitted part of the domain (ModelEval::maxFitRadius());
     // its radius scales with R for all models but hyper.
     const double perUnit = model.maxFitRadius(1.0);
-    if (std::isfinite(perUnit) && model.type != MODEL_HYPER)
+    if (std::isfinite(perUnit) && model.ops->scalesWithRvl)
         lo = std::max(lo, maxR / perUnit * (1 + 1e-6));
     if (!(hi > lo)) return std::max(lo, hi);
     PointRays rays;

@@ -205,7 +205,7 @@ bool refinePrincipalPoint(const DetectionResult& det, double stepPx, int maxLine
         for (size_t i = 0; i < L.u.size(); ++i)
             maxR = std::max(maxR, std::hypot(L.u[i] - P.pp0.x, L.v[i] - P.pp0.y));
     const double perUnit = P.model.maxFitRadius(1.0);
-    if (std::isfinite(perUnit) && det.model != MODEL_HYPER)
+    if (std::isfinite(perUnit) && P.model.ops->scalesWithRvl)
         lo[0] = std::max(lo[0], std::log(maxR / perUnit / P.R0));
     if (!(lo[0] < hi[0])) return false;
     x[0] = std::max(0.0, lo[0]);

@@ -16,22 +16,12 @@ namespace omnilines {
 namespace detection {
 
 void alphaAndRDerivatives(const ModelEval& m, double r, double R, AlphaTerms& t) {
-    double d1, d2;
-    m.alphaDerivatives(r, R, t.alpha, d1, d2);
-    t.k = r > 1e-9 ? d1 / r : d2;  // alpha'(r) / r -> alpha''(0)
-    if (m.type == MODEL_HYPER) {
-        // alpha = f (q - Q) / R, q = sqrt(r^2 + f^2), Q = sqrt(R^2 + f^2):
-        // d alpha / dR = -alpha / R - f / Q;  alpha' = f r / (R q)  =>  dk/dR = -k / R.
-        const double Q = std::hypot(R, m.hyperFocal);
-        t.dAlphaDR = -t.alpha / R - m.hyperFocal / Q;
-        t.dkDR = -t.k / R;
-    } else {
-        // The other models scale with R: alpha(r; R) = R phi(r / R), hence
-        // d alpha / dR = (alpha - r alpha') / R and d alpha' / dR = -r alpha'' / R, so that
-        // dk/dR = -alpha''(r) / R.
-        t.dAlphaDR = (t.alpha - r * d1) / R;
-        t.dkDR = -d2 / R;
-    }
+    models::AlphaJet j;
+    m.ops->jet(r, m.params(R), j);
+    t.alpha = j.alpha;
+    t.k = r > 1e-9 ? j.d1 / r : j.d2;  // alpha'(r) / r -> alpha''(0)
+    j.k = t.k;
+    m.ops->rvlDerivatives(r, m.params(R), j, &t.dAlphaDR, &t.dkDR);
 }
 
 double residualAndGradient(const ModelEval& m, double cx, double cy, double R, const Vec3d& n,
@@ -160,7 +150,7 @@ double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvl
     // Keep every point inside the fitted part of the domain (ModelEval::maxFitRadius()): near
     // its limit every first-order distance tends to 0 and a smaller R would win for no reason.
     const double perUnit = model.maxFitRadius(1.0);
-    if (std::isfinite(perUnit) && model.type != MODEL_HYPER)
+    if (std::isfinite(perUnit) && model.ops->scalesWithRvl)
         lo[0] = std::max(lo[0], std::log(maxR / perUnit / R0));
     if (!(lo[0] < 0) || !(hi[0] > 0)) return R0;
     if (!minimiseBoundedLbfgs(objective, &P, x, lo, hi, params.refineMaxEvaluations, 1e-10, 1e-9))

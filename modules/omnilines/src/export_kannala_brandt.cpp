@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "camera_models.hpp"
 #include "export_fit_internal.hpp"
 #include "export_frame_internal.hpp"
 #include "opencv2/omnilines/export_models.hpp"
@@ -104,10 +105,14 @@ KannalaBrandtModel fitKannalaBrandt(const CameraModel& camera, double maxElevati
     m.yNegated = export_detail::yNegated(camera, frame);
     const double ySign = export_detail::focalSignY(camera, frame);
     const Point2d pp = camera.principalPoint();
-    if (camera.type() == MODEL_EQUIANGULAR) {
-        // r = f phi with f = 2 r_vl / pi: theta_d = theta, all k zero.
-        m.K = export_detail::exportCameraMatrix(2 * camera.rvl() / CV_PI, ySign, pp, pixelTransform,
-                                                keepSkew, &m.droppedSkew);
+    double exactFocal = 0;
+    const bool exact = models::modelOps(camera.type())
+                           .exactKannalaBrandt(
+                               models::ModelParams{camera.rvl(), camera.hyperFocal()}, &exactFocal);
+    if (exact) {
+        // The model's own conversion (equiangular: theta_d = theta, all k zero).
+        m.K = export_detail::exportCameraMatrix(exactFocal, ySign, pp, pixelTransform, keepSkew,
+                                                &m.droppedSkew);
         m.maxElevation = phiCap;
     } else {
         // The radial fit in square pixels, within the tolerance once stretched by T.
@@ -130,7 +135,7 @@ KannalaBrandtModel fitKannalaBrandt(const CameraModel& camera, double maxElevati
         camera, pixelTransform, m.yNegated, m.maxElevation,
         [&](const Vec3d& ray, Point2d& pixel) { return kannalaBrandtProject(m, ray, pixel); },
         &m.rmsError);
-    m.exact = camera.type() == MODEL_EQUIANGULAR && m.droppedSkew == 0;
+    m.exact = exact && m.droppedSkew == 0;
     return m;
 }
 

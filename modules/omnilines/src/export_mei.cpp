@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "camera_models.hpp"
 #include "export_fit_internal.hpp"
 #include "export_frame_internal.hpp"
 #include "opencv2/omnilines/export_models.hpp"
@@ -132,25 +133,11 @@ MeiFit fitMei(const CameraModel& camera, double phi) {
     return fit;
 }
 
-//! The exact unified model of the sphere-model cameras: (xi, gamma) [BC eq 3, Table 2].
+//! The exact unified model of the sphere-model cameras: (xi, gamma) [BC eq 3, Table 2], from
+//! the model's own conversion (camera_models.hpp).
 bool exactMei(const CameraModel& camera, double* xi, double* gamma) {
-    switch (camera.type()) {
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-            *xi = 1;  // r = r_vl tan(phi/2) = r_vl sin(phi) / (cos(phi) + 1)
-            *gamma = camera.rvl();
-            return true;
-        case MODEL_HYPER:
-            *xi = camera.xi();  // r = r_vl xi sin(phi) / (cos(phi) + xi)
-            *gamma = camera.rvl() * camera.xi();
-            return true;
-        case MODEL_PERSPECTIVE:
-            *xi = 0;  // r = f tan(phi)
-            *gamma = camera.hyperFocal();
-            return true;
-        default:
-            return false;
-    }
+    return models::modelOps(camera.type())
+        .exactMei(models::ModelParams{camera.rvl(), camera.hyperFocal()}, xi, gamma);
 }
 
 //! cv::omnidir's projection of a ray (exported frame) with the model's xi, K and k1, k2.

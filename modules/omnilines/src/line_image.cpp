@@ -118,54 +118,23 @@ std::vector<std::vector<Point2d> > LineImage::samplePolylines(double maxStep,
     return pieces;
 }
 
+static models::ModelParams paramsOf(const CameraModel& camera) {
+    return models::ModelParams{camera.rvl(), camera.hyperFocal()};
+}
+
 bool LineImage::hasConic() const {
-    const int t = camera_.type();
-    return t == MODEL_PARA || t == MODEL_HYPER || t == MODEL_STEREOGRAPHIC ||
-           t == MODEL_ORTHOGRAPHIC || t == MODEL_PERSPECTIVE;
+    Matx33d Q;
+    return models::modelOps(camera_.type()).centredConic(0, 0, 1, paramsOf(camera_), &Q);
 }
 
 Matx33d LineImage::conic() const {
-    if (!hasConic())
+    const double nx = normal_[0], ny = camera_.mirrorSign() * normal_[1], nz = normal_[2];
+    // Centred conic (x, y, 1) Q (x, y, 1)^T = 0 with the mirror sign folded into ny.
+    Matx33d Q;
+    if (!models::modelOps(camera_.type()).centredConic(nx, ny, nz, paramsOf(camera_), &Q))
         CV_Error(Error::StsBadArg,
                  "LineImage::conic: the " + camera_.name() +
                      " model has no conic line-images (equisolid: use equisolidQuartic)");
-    const double nx = normal_[0], ny = camera_.mirrorSign() * normal_[1], nz = normal_[2];
-    const double R = camera_.rvl();
-    // Centred conic (x, y, 1) Q (x, y, 1)^T = 0 with the mirror sign folded into ny.
-    Matx33d Q;
-    switch (camera_.type()) {
-        case MODEL_PERSPECTIVE: {
-            // n_x x + n_y y + n_z f = 0 (alpha = -f): a line, written as the degenerate conic l
-            // l^T.
-            const Vec3d l(nx, ny, nz * camera_.hyperFocal());
-            Q = l * l.t();
-            break;
-        }
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-            // n_x x + n_y y = n_z (r^2/(2R) - R/2)  (Table 2) -> conic [BC eq 34-35 with xi = 1]
-            Q = Matx33d(nz / (2 * R), 0, -nx / 2, 0, nz / (2 * R), -ny / 2, -nx / 2, -ny / 2,
-                        -nz * R / 2);
-            break;
-        case MODEL_HYPER: {
-            // sin(chi)(n_x x + n_y y) + f n_z = n_z cos(chi) sqrt(r^2 + f^2), squared [BC eq 35]
-            const double f = camera_.hyperFocal();
-            const double h = std::hypot(R, f), s = R / h, c = f / h;
-            const double s2 = s * s, c2 = c * c, nz2 = nz * nz;
-            Q = Matx33d(nx * nx * s2 - nz2 * c2, nx * ny * s2, f * s * nx * nz,  //
-                        nx * ny * s2, ny * ny * s2 - nz2 * c2, f * s * ny * nz,  //
-                        f * s * nx * nz, f * s * ny * nz,
-                        f * f * s2 * nz2);  // f^2 (1 - cos^2) n_z^2
-            break;
-        }
-        case MODEL_ORTHOGRAPHIC:
-            // (n_x x + n_y y)^2 = n_z^2 (R^2 - r^2)  [BC eq 36-37]
-            Q = Matx33d(nx * nx + nz * nz, nx * ny, 0, nx * ny, ny * ny + nz * nz, 0, 0, 0,
-                        -R * R * nz * nz);
-            break;
-        default:
-            break;
-    }
     // Move to pixel coordinates: x = T p with T = [1 0 -u0; 0 1 -v0; 0 0 1], C = T^T Q T.
     const Point2d pp = camera_.principalPoint();
     const Matx33d T(1, 0, -pp.x, 0, 1, -pp.y, 0, 0, 1);
@@ -176,28 +145,15 @@ Matx33d LineImage::conic() const {
 }
 
 std::vector<double> LineImage::equisolidQuartic() const {
-    if (camera_.type() != MODEL_EQUISOLID)
+    std::vector<double> q(9);
+    if (!models::modelOps(camera_.type())
+             .quartic(normal_[0], normal_[1], normal_[2], paramsOf(camera_), q.data()))
         CV_Error(Error::StsBadArg, "LineImage::equisolidQuartic: only for the equisolid model");
-    // From 2 L sqrt(F^2 - r^2) = n_z (2 r^2 - F^2), L = n_x x + n_y y, F = sqrt(2) r_vl, squared:
-    // 4 L^2 (F^2 - r^2) - n_z^2 (2 r^2 - F^2)^2 = 0, expanded in the monomials of [BC eq 38].
-    const double nx = normal_[0], ny = normal_[1], nz = normal_[2];
-    const double F2 = 2 * camera_.rvl() * camera_.rvl();
-    const double a = nx * nx, b = ny * ny, c = nz * nz, m = nx * ny;
-    return {
-        -4 * (a + c),            // x^4
-        -8 * m,                  // x^3 y
-        -4 * a - 4 * b - 8 * c,  // x^2 y^2
-        4 * F2 * (a + c),        // x^2
-        -8 * m,                  // x y^3
-        8 * F2 * m,              // x y
-        -4 * (b + c),            // y^4
-        4 * F2 * (b + c),        // y^2
-        -F2 * F2 * c,            // 1
-    };
+    return q;
 }
 
 double LineImage::polynomialResidual(Point2d pixel) const {
-    if (camera_.type() == MODEL_EQUISOLID) {
+    if (!hasConic()) {
         const std::vector<double> q = equisolidQuartic();
         const Point2d c = pixel - camera_.principalPoint();
         const double x = c.x, y = c.y;

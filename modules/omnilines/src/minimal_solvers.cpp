@@ -14,20 +14,7 @@ int solveLineImageThreePoints(int model, double hyperFocal, const std::vector<Po
     requireSolvableModel(model, hyperFocal, "solveLineImageThreePoints");
     if (!out) CV_Error(Error::StsNullPtr, "solveLineImageThreePoints: out is null");
     out->clear();
-    switch (model) {
-        case MODEL_PARA:
-            return solveThreePointsPara(centred, out);
-        case MODEL_HYPER:
-            return solveThreePointsHyper(hyperFocal, centred, out);
-        case MODEL_EQUIANGULAR:
-            return solveThreePointsEquiangular(centred, out);
-        case MODEL_STEREOGRAPHIC:
-            return solveThreePointsStereographic(centred, out);
-        case MODEL_ORTHOGRAPHIC:
-            return solveThreePointsOrthographic(centred, out);
-        default:
-            return solveThreePointsEquisolid(centred, out);
-    }
+    return models::modelOps(model).solveThreePoints(model, hyperFocal, centred, out);
 }
 
 int solveLineImageTwoPointsGradients(int model, double hyperFocal, int order,

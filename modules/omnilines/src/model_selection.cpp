@@ -86,8 +86,7 @@ double scoreOnSets(const DetectionResult& d, const EdgeChains& sets, double tau,
 }  // namespace
 
 std::string cameraModelFamily(int model) {
-    if (model == MODEL_PARA || model == MODEL_STEREOGRAPHIC) return "para_stereographic";
-    return cameraModelName(model);
+    return models::modelOps(model).family;
 }
 
 void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageIn,
@@ -100,18 +99,21 @@ void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageI
     const bool hyperKnown = detector->getParams().hyperFocal > 0;
     std::vector<int> wanted = params.candidates;
     if (wanted.empty()) {
-        wanted = {MODEL_PARA, MODEL_EQUIANGULAR, MODEL_ORTHOGRAPHIC, MODEL_EQUISOLID};
-        if (hyperKnown) wanted.insert(wanted.begin() + 1, MODEL_HYPER);
+        // Every model with an r_vl (and hyper when its focal is known), in id order; the family
+        // test below keeps one of para and stereographic.
+        for (int m = 0; m < cameraModelCount(); ++m)
+            if (cameraModelHasRvl(m) && (hyperKnown || !cameraModelNeedsHyperFocal(m)))
+                wanted.push_back(m);
     }
     std::vector<int> models;
     std::vector<std::string> families;
     for (int m : wanted) {
-        if (m < 0 || m >= CAMERA_MODEL_COUNT || m == MODEL_PERSPECTIVE)
+        if (m < 0 || m >= cameraModelCount() || !cameraModelHasRvl(m))
             CV_Error_(Error::StsBadArg,
                       ("selectCameraModel: model %d cannot be a candidate (perspective has no "
                        "r_vl)",
                        m));
-        if (m == MODEL_HYPER && !hyperKnown)
+        if (cameraModelNeedsHyperFocal(m) && !hyperKnown)
             CV_Error(Error::StsBadArg,
                      "selectCameraModel: the hyper candidate needs Params::hyperFocal > 0");
         const std::string f = cameraModelFamily(m);

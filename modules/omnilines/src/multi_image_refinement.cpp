@@ -203,7 +203,7 @@ JointSolution refineAcrossImages(const ModelEval& model, const JointProblem& pro
     P.pp0 = problem.principalPoint;
     P.withPP = problem.refinePrincipalPoint;
     const double perUnit = model.maxFitRadius(1.0);
-    const bool bounded = std::isfinite(perUnit) && model.type != MODEL_HYPER;
+    const bool bounded = std::isfinite(perUnit) && model.ops->scalesWithRvl;
     const double rim = bounded ? kRimShare * perUnit * P.R0 : HUGE_VAL;
     double maxR = 0;
     for (const JointLine& l : problem.lines) {

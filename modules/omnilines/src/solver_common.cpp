@@ -7,16 +7,16 @@ namespace omnilines {
 namespace solvers {
 
 void requireSolvableModel(int model, double hyperFocal, const char* who) {
-    if (model == MODEL_PERSPECTIVE)
-        CV_Error(Error::StsBadArg, std::string(who) +
-                                       ": perspective line-images are straight and carry no "
-                                       "calibration (r_vl is infinite)");
-    if (model < 0 || model >= CAMERA_MODEL_COUNT)
+    if (!models::isRegistered(model))
         CV_Error_(Error::StsBadArg, ("%s: unknown camera model id %d", who, model));
-    if (model == MODEL_HYPER && !(hyperFocal > 0 && std::isfinite(hyperFocal)))
-        CV_Error_(Error::StsBadArg,
-                  ("%s: the hypercatadioptric model needs a finite focal f > 0 (got %g)", who,
-                   hyperFocal));
+    const models::ModelOps& m = models::modelOps(model);
+    if (!m.hasRvl)
+        CV_Error(Error::StsBadArg, std::string(who) + ": " + m.name +
+                                       " line-images are straight and carry no "
+                                       "calibration (r_vl is infinite)");
+    if (m.needsFocal && !(hyperFocal > 0 && std::isfinite(hyperFocal)))
+        CV_Error_(Error::StsBadArg, ("%s: the %s model needs a finite focal f > 0 (got %g)", who,
+                                     m.name, hyperFocal));
 }
 
 bool prepareWorkPoints(const Point2d* centred, int count, int mirrorSign, WorkPoint* work,
@@ -67,36 +67,17 @@ bool threePointCofactors(const WorkPoint* p, double l[3]) {
 }
 
 bool insideDomain(int model, double rvl, const WorkPoint* p, int count) {
-    double limit = models::kInf;
-    bool closed = false;
-    switch (model) {
-        case MODEL_ORTHOGRAPHIC:
-            limit = rvl;  // r = R sin(phi), phi <= 90 deg: the rim belongs to the domain
-            closed = true;
-            break;
-        case MODEL_EQUISOLID:
-            limit = std::sqrt(2.0) * rvl;  // r = sqrt(2) R sin(phi / 2), phi < 180 deg
-            break;
-        case MODEL_EQUIANGULAR:
-            limit = 2 * rvl;  // r = (2 R / pi) phi, phi < 180 deg
-            break;
-        default:
-            break;
-    }
+    const models::ModelOps& m = models::modelOps(model);
+    const double limit = m.maxRadius(models::ModelParams{rvl, 0.0});
     for (int i = 0; i < count; ++i) {
-        if (closed ? p[i].rho > limit : p[i].rho >= limit) return false;
+        if (m.radiusIsClosed ? p[i].rho > limit : p[i].rho >= limit) return false;
     }
     return true;
 }
 
 //! The row (x~, y~, -alpha~(rho)) of [BC eq 11], normalised; false if alpha is not finite.
 static bool unitRay(int model, double rvl, double focal, const WorkPoint& p, double ray[3]) {
-    const models::ModelParams params{rvl, focal};
-    double alpha;
-    if (model == MODEL_ORTHOGRAPHIC)  // the closed rim: clamp the radicand at 0
-        alpha = -std::sqrt(std::max(0.0, rvl * rvl - p.rho * p.rho));
-    else
-        alpha = models::modelOps(model).alpha(p.rho, params);
+    const double alpha = models::modelOps(model).alpha(p.rho, models::ModelParams{rvl, focal});
     if (!std::isfinite(alpha)) return false;
     const double len = std::sqrt(p.rho * p.rho + alpha * alpha);
     if (!(len > 0)) return false;

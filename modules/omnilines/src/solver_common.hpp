@@ -47,7 +47,7 @@ struct WorkGradient {
 
 //! Mirror sign of a model id (para and hyper mirror the azimuth, [BC eq 2]).
 inline int mirrorSignOf(int model) {
-    return (model == MODEL_PARA || model == MODEL_HYPER) ? -1 : 1;
+    return models::modelOps(model).mirrorSign;
 }
 
 /** Throws StsBadArg (naming @p who) for perspective, an unknown model id, or a hyper model
@@ -74,8 +74,8 @@ bool prepareWorkGradients(const std::vector<Vec2d>& gradients, int count, int mi
 bool threePointCofactors(const WorkPoint* p, double l[3]);
 
 /** True when every sample radius is inside the domain of @p model for R~ = @p rvl (scaled):
-    orthographic rho <= R~, equisolid rho < sqrt(2) R~, equiangular rho < 2 R~; the other models
-    image every radius. */
+    below the model's maxRadius (orthographic rho <= R~, equisolid rho < sqrt(2) R~,
+    equiangular rho < 2 R~; the other models image every radius). */
 bool insideDomain(int model, double rvl, const WorkPoint* p, int count);
 
 //! insideDomain() and 0 < R~ <= kMaxRvlOverRadius (false for NaN).

@@ -84,23 +84,6 @@ bool firstOrderNullVector(const TwoPointSample& s, Eigen::Vector4d* m) {
     return std::abs((*m)(2)) > 1e-12 * m->norm();
 }
 
-//! K1 = alpha'(R) of [BC Table 5] for the models where it is finite (hyper: f / sqrt(R^2+f^2)).
-double firstDerivativeAtRvl(int model, double R, double f) {
-    switch (model) {
-        case MODEL_PARA:
-        case MODEL_STEREOGRAPHIC:
-            return 1.0;
-        case MODEL_EQUIANGULAR:
-            return kPi / 2;
-        case MODEL_EQUISOLID:
-            return 2.0;
-        case MODEL_HYPER:
-            return f / std::hypot(R, f);
-        default:
-            return models::kInf;
-    }
-}
-
 /** Appends the candidate (R scaled) if admissible. Its normal is the exact two-point normal
     through both sample points for that R [BC eq 12] when @p normal is NORMAL_THROUGH_POINTS
     (what [BC §5] does after every solver), else the normal read off the null vector, @p n. */
@@ -228,9 +211,10 @@ int solveTwoPointsFirstOrder(int model, double hyperFocal, const std::vector<Poi
     if (!firstOrderNullVector(s, &m)) return 0;
     const double R = m(3) / m(2);
     const double f = hyperFocal / s.scale;
-    if (model == MODEL_ORTHOGRAPHIC)  // K1 infinite [BC Table 5]: only the exact normal
+    // [BC eq 28]: m3 = K1 n_z, K1 = alpha'(R) of [BC Table 5] (the model's gradient quantity).
+    const double K1 = models::modelOps(model).K1(models::ModelParams{R, f});
+    if (!std::isfinite(K1))  // orthographic: K1 infinite, only the exact normal
         return pushCandidate(model, R, 0.0, Eigen::Vector3d::Zero(), s, NORMAL_THROUGH_POINTS, out);
-    const double K1 = firstDerivativeAtRvl(model, R, f);  // [BC eq 28]: m3 = K1 n_z
     return pushCandidate(model, R, f, Eigen::Vector3d(m(0), m(1), m(2) / K1), s, normal, out);
 }
 
@@ -288,64 +272,75 @@ int solveTwoPointsSecondOrder(int model, double hyperFocal, const std::vector<Po
     CV_Assert(out);
     requireNormalChoice(normal);
     requireSolvableModel(model, hyperFocal, "solveTwoPointsSecondOrder");
-    if (model == MODEL_EQUIANGULAR)
-        return solveTwoPointsSecondOrderEquiangular(centred, gradients, out, normal);
-    if (model == MODEL_ORTHOGRAPHIC)
-        return solveTwoPointsSecondOrderOrthographic(centred, gradients, out, normal);
+    return models::modelOps(model).solveSecondOrder(model, hyperFocal, centred, gradients, out,
+                                                    normal);
+}
+
+namespace models {
+
+int solveSecondOrderConstantK(int model, double hyperFocal, const std::vector<Point2d>& centred,
+                              const std::vector<Vec2d>& gradients,
+                              std::vector<LineImageCandidate>* out, int normal) {
     TwoPointSample s;
     if (!prepareTwoPointSample(mirrorSignOf(model), centred, gradients, &s)) return 0;
+    // K1, K2 of [BC Table 5] are constants for a model whose alpha scales with R (para,
+    // stereographic: 1, 1; equisolid: 2, 6), so R = 1 reads them.
+    const ModelParams unit{1.0, hyperFocal / s.scale};
+    const ModelOps& ops = modelOps(model);
     double R = 0;
     Eigen::Vector3d n;
-    if (model == MODEL_HYPER) {
-        // K1 = cos(chi), K2 = cos^3(chi) with cos(chi) = f / sqrt(R^2 + f^2) [BC Table 5]: the
-        // fixed point R = Phi(R) of "solve eq 31 with K(R)", from the first-order R.
-        const double f = hyperFocal / s.scale;
-        Eigen::Vector4d m;
-        if (!firstOrderNullVector(s, &m)) return 0;
-        // Secant iterations on F(R) = Phi(R) - R, Phi = "solve eq 31 with K(R)"; a plain
-        // fixed-point step R <- Phi(R) whenever the secant is undefined or leaves (0, cap].
-        auto phi = [&](double r, double* solved, Eigen::Vector3d* nn) {
-            const double K1 = f / std::hypot(r, f);
-            return secondOrderSolve(s, K1, K1 * K1 * K1, solved, nn) && *solved > 0 &&
-                   *solved <= kMaxRvlOverRadius;
-        };
-        double r0 = m(3) / m(2);
-        if (!(r0 > 0 && r0 <= kMaxRvlOverRadius)) return 0;
-        double p0;
-        if (!phi(r0, &p0, &n)) return 0;
-        double f0 = p0 - r0, r1 = p0;
-        bool converged = std::abs(f0) <= 1e-13 * r0;
-        R = p0;
-        for (int it = 0; it < 60 && !converged; ++it) {
-            double p1;
-            if (!phi(r1, &p1, &n)) return 0;
-            const double f1 = p1 - r1;
-            if (std::abs(f1) <= 1e-13 * r1) {
-                R = p1;
-                converged = true;
-                break;
-            }
-            double next = f1 != f0 ? r1 - f1 * (r1 - r0) / (f1 - f0) : p1;
-            if (!(next > 0 && next <= kMaxRvlOverRadius)) next = p1;
-            r0 = r1;
-            f0 = f1;
-            r1 = next;
-        }
-        if (!converged) return 0;
-        // n from the converged K: evaluate Phi once more at R.
-        double check;
-        if (!phi(R, &check, &n)) return 0;
-    } else {
-        double K1 = 1, K2 = 1;  // para, stereographic [BC Table 5]
-        if (model == MODEL_EQUISOLID) {
-            K1 = 2;
-            K2 = 6;
-        }
-        if (!secondOrderSolve(s, K1, K2, &R, &n)) return 0;
-    }
-    return pushCandidate(model, R, model == MODEL_HYPER ? hyperFocal / s.scale : 0.0, n, s, normal,
-                         out);
+    if (!secondOrderSolve(s, ops.K1(unit), ops.K2(unit), &R, &n)) return 0;
+    return pushCandidate(model, R, unit.f, n, s, normal, out);
 }
+
+int solveSecondOrderHyper(double hyperFocal, const std::vector<Point2d>& centred,
+                          const std::vector<Vec2d>& gradients, std::vector<LineImageCandidate>* out,
+                          int normal) {
+    TwoPointSample s;
+    if (!prepareTwoPointSample(Hyper::mirrorSign, centred, gradients, &s)) return 0;
+    // K1 = cos(chi), K2 = cos^3(chi) with cos(chi) = f / sqrt(R^2 + f^2) [BC Table 5]: the
+    // fixed point R = Phi(R) of "solve eq 31 with K(R)", from the first-order R.
+    const double f = hyperFocal / s.scale;
+    Eigen::Vector4d m;
+    if (!firstOrderNullVector(s, &m)) return 0;
+    Eigen::Vector3d n;
+    // Secant iterations on F(R) = Phi(R) - R, Phi = "solve eq 31 with K(R)"; a plain
+    // fixed-point step R <- Phi(R) whenever the secant is undefined or leaves (0, cap].
+    auto phi = [&](double r, double* solved, Eigen::Vector3d* nn) {
+        const ModelParams p{r, f};
+        return secondOrderSolve(s, Hyper::K1(p), Hyper::K2(p), solved, nn) && *solved > 0 &&
+               *solved <= kMaxRvlOverRadius;
+    };
+    double r0 = m(3) / m(2);
+    if (!(r0 > 0 && r0 <= kMaxRvlOverRadius)) return 0;
+    double p0;
+    if (!phi(r0, &p0, &n)) return 0;
+    double f0 = p0 - r0, r1 = p0;
+    bool converged = std::abs(f0) <= 1e-13 * r0;
+    double R = p0;
+    for (int it = 0; it < 60 && !converged; ++it) {
+        double p1;
+        if (!phi(r1, &p1, &n)) return 0;
+        const double f1 = p1 - r1;
+        if (std::abs(f1) <= 1e-13 * r1) {
+            R = p1;
+            converged = true;
+            break;
+        }
+        double next = f1 != f0 ? r1 - f1 * (r1 - r0) / (f1 - f0) : p1;
+        if (!(next > 0 && next <= kMaxRvlOverRadius)) next = p1;
+        r0 = r1;
+        f0 = f1;
+        r1 = next;
+    }
+    if (!converged) return 0;
+    // n from the converged K: evaluate Phi once more at R.
+    double check;
+    if (!phi(R, &check, &n)) return 0;
+    return pushCandidate(MODEL_HYPER, R, f, n, s, normal, out);
+}
+
+}  // namespace models
 
 int solveOnePointGradientNormal(const CameraModel& camera, Point2d centred, Vec2d gradient,
                                 Vec3d* normal) {

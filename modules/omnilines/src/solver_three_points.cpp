@@ -242,5 +242,46 @@ int solveThreePointsEquiangular(const std::vector<Point2d>& centred,
     return added;
 }
 
+namespace models {
+
+int solveThreePointsByScan(int model, double hyperFocal, const std::vector<Point2d>& centred,
+                           std::vector<LineImageCandidate>* out) {
+    CV_Assert(out);
+    const ModelOps& ops = modelOps(model);
+    ThreePointSample s;
+    if (!prepareSample(centred, ops.mirrorSign, &s)) return 0;
+    const double f = hyperFocal / s.scale;
+    // [BC eq 13]: sum l_i alpha(rho_i; R) = 0. In the working frame rho_max = 1, so the domain
+    // starts where maxRadius(R) passes 1: for alpha homogeneous in (r, R), maxRadius(R) =
+    // R maxRadius(1), hence R > 1 / maxRadius(1) (any R > 0 where the domain is unbounded).
+    const double perUnit = ops.maxRadius(ModelParams{1.0, f});
+    const double lo = std::isfinite(perUnit) && perUnit > 0 ? (1 / perUnit) * (1 + 1e-12) : 1e-3;
+    const double hi = kMaxRvlOverRadius;
+    auto g = [&](double R) {
+        const ModelParams p{R, f};
+        double v = 0;
+        for (int i = 0; i < 3; ++i) v += s.l[i] * ops.alpha(s.p[i].rho, p);
+        return v;
+    };
+    // A logarithmic grid: the plumb-line function varies on the scale of R itself. 400 steps
+    // of 2.6 % separate the roots of every built-in model's samples that the closed forms find
+    // (test_model_registry.cpp checks the scan against them).
+    const int steps = 400;
+    const double ratio = std::pow(hi / lo, 1.0 / steps);
+    int added = 0;
+    double a = lo, ga = g(a);
+    for (int k = 1; k <= steps; ++k) {
+        const double b = k == steps ? hi : a * ratio, gb = g(b);
+        if (std::isfinite(ga) && std::isfinite(gb) && (ga < 0) != (gb < 0))
+            added +=
+                pushThreePointCandidate(model, brentRoot(g, a, b, ga, gb), f, s.scale, s.p, out);
+        a = b;
+        ga = gb;
+    }
+    return added;
+}
+
+}  // namespace models
+
 }  // namespace omnilines
 }  // namespace cv

@@ -28,18 +28,36 @@ enum CameraModelType {
     MODEL_EQUISOLID = 6       //!< fisheye r = 2 f sin(phi / 2)
 };
 
-//! Number of entries of CameraModelType.
+//! Number of entries of CameraModelType (the built-in models).
 static const int CAMERA_MODEL_COUNT = 7;
 
+/** @brief Number of registered models: CAMERA_MODEL_COUNT plus any model a program added to
+the library's registry (src/camera_models.hpp, registerModel()); ids run from 0 to this - 1. */
+CV_EXPORTS_W int cameraModelCount();
+
 //! @brief The command-line name of a model ("para", "equiangular", ...).
+//! @throws cv::Exception (StsBadArg) for an unknown id.
 CV_EXPORTS_W std::string cameraModelName(int type);
 
-/** @brief Parses a model name as written by cameraModelName().
+//! @brief Other names a model is known by (equiangular: "equidistant", as cv::fisheye, Kalibr
+//! and COLMAP call r = f phi); empty for most models.
+CV_EXPORTS_W std::vector<std::string> cameraModelAliases(int type);
+
+//! @brief One line for listings: the model's projection and its own parameter.
+CV_EXPORTS_W std::string cameraModelDescription(int type);
+
+//! @brief False for perspective, whose r_vl is infinite (parameterised by its focal length).
+CV_EXPORTS_W bool cameraModelHasRvl(int type);
+
+//! @brief True for hyper, which needs the focal f of @cite BermudezCameo2015 Table 2 besides r_vl.
+CV_EXPORTS_W bool cameraModelNeedsHyperFocal(int type);
+
+/** @brief Parses a model name as written by cameraModelName(), or one of its aliases.
 @throws cv::Exception (StsBadArg) naming the unknown model and the valid names.
 */
 CV_EXPORTS_W int cameraModelFromName(const std::string& name);
 
-//! @brief All model names, in CameraModelType order.
+//! @brief All model names, in id order (CameraModelType order for the built-in ones).
 CV_EXPORTS_W std::vector<std::string> cameraModelNames();
 
 /** @brief One calibrated central camera with revolution symmetry.
