@@ -9,6 +9,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "detector_internal.hpp"
+#include "ransac.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -46,33 +47,6 @@ void longestRun(const std::vector<int>& remaining, const std::vector<unsigned ch
         lastIdx = remaining[i];
     }
     if (cur.size() > run.size()) run.swap(cur);
-}
-
-//! A random window [start, start + len) of m samples, at least minLen long (all of it first).
-void randomWindow(RNG& rng, int attempt, int m, int minLen, int& start, int& len) {
-    if (attempt == 0 || m <= minLen || rng.uniform(0, 2) == 0) {
-        start = 0;
-        len = m;
-        return;
-    }
-    len = rng.uniform(minLen, m + 1);
-    start = rng.uniform(0, m - len + 1);
-}
-
-//! k sample positions inside a window, one in each of k equal parts of it.
-void spreadSample(RNG& rng, int start, int len, int k, int* out) {
-    for (int j = 0; j < k; ++j) {
-        const int a = start + (len * j) / k, b = start + (len * (j + 1)) / k;
-        out[j] = b > a ? rng.uniform(a, b) : a;
-    }
-}
-
-//! Number of attempts that find an all-inlier sample of size k with probability kConfidence.
-int neededAttempts(double inlierRatio, int k, int cap) {
-    const double w = std::pow(std::max(1e-6, std::min(1.0, inlierRatio)), k);
-    if (w >= 1 - 1e-12) return 1;
-    const double n = std::log(1 - kConfidence) / std::log(1 - w);
-    return n < cap ? static_cast<int>(std::ceil(n)) : cap;
 }
 
 struct Candidate {
@@ -123,23 +97,35 @@ struct Scratch {
     std::vector<Point2d> sample;
     std::vector<Vec2d> grads;
     std::vector<LineImageCandidate> solutions;
+    std::vector<Candidate> candidates;         // the models of one RANSAC attempt
+    std::vector<double> radius, alpha, slope;  // one vote's radii, alpha and k
     PointRays chainRays;  // rays of the whole chain at the current r_vl, by position in chain
     PointRays rays;       // rays of a subset (the run)
 };
 
 //! Flags the points within the threshold of the candidate (algebraic test [BC Fig 15]).
-int voteAlgebraic(const ModelEval& m, const Candidate& c, const Scratch& s, int b,
+int voteAlgebraic(const ModelEval& m, const Candidate& c, Scratch& s, int b,
                   const std::vector<int>& points, std::vector<unsigned char>* flags) {
     const double rMax = m.maxRadius(c.R) * (1 - 1e-9);
-    int votes = 0;
-    if (flags) flags->assign(points.size(), 0);
-    for (size_t i = 0; i < points.size(); ++i) {
+    const size_t n = points.size();
+    // The radii, then alpha of all of them in one call of the model's batch (outside the
+    // domain at r = 0, unused).
+    s.radius.resize(n);
+    s.alpha.resize(n);
+    s.slope.resize(n);
+    for (size_t i = 0; i < n; ++i) {
         const double x = s.cx[points[i] - b], y = s.cy[points[i] - b];
-        const double r = std::sqrt(x * x + y * y);
-        if (!(r < rMax)) continue;
-        double a, k;
-        m.alphaSlope(r, c.R, a, k);
-        const double d = c.n[0] * x + m.sign * c.n[1] * y - c.n[2] * a;
+        s.radius[i] = std::sqrt(x * x + y * y);
+        s.alpha[i] = s.radius[i] < rMax ? s.radius[i] : 0.0;
+    }
+    m.ops->slopes(s.alpha.data(), static_cast<int>(n), m.params(c.R), s.alpha.data(),
+                  s.slope.data());
+    int votes = 0;
+    if (flags) flags->assign(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        if (!(s.radius[i] < rMax)) continue;
+        const double x = s.cx[points[i] - b], y = s.cy[points[i] - b];
+        const double d = c.n[0] * x + m.sign * c.n[1] * y - c.n[2] * s.alpha[i];
         if (std::abs(d) < c.threshold) {
             ++votes;
             if (flags) (*flags)[i] = 1;
@@ -266,6 +252,128 @@ bool isCurvedContour(const ModelEval& m, double R, const EdgeChains& chains, Poi
     return fitShare(s.rays, n, 2 * thresholdPx) < 1 - kCurvedShare;
 }
 
+//! The options of both RANSAC loops from the detector's parameters.
+RansacOptions ransacOptions(const LineImageDetector::Params& params, double nearlyAllShare) {
+    RansacOptions o;
+    o.maxAttempts = params.ransacIterations;
+    o.minAttempts = std::min(10, params.ransacIterations);
+    o.confidence = kConfidence;
+    o.nearlyAllShare = nearlyAllShare;
+    o.minWindow = params.minInliers;
+    return o;
+}
+
+/** The uncalibrated estimator [BC §5, Algorithm 1]: a minimal solver's candidates (r_vl, n)
+    from 3 points (or 2 with their gradients), each with the dynamic threshold of [BC Fig 15]
+    from its defining points, voted for by the scored points with the algebraic distance. */
+class UncalibratedEstimator {
+  public:
+    typedef Candidate Model;
+    UncalibratedEstimator(const ModelEval& model, const EdgeChains& chains,
+                          const LineImageDetector::Params& params, double lo, double hi, int begin,
+                          Scratch& s)
+        : model_(model),
+          chains_(chains),
+          params_(params),
+          lo_(lo),
+          hi_(hi),
+          b_(begin),
+          s_(s),
+          k_(params.solver == SOLVER_3PT ? 3 : 2) {}
+
+    int sampleSize() const { return k_; }
+    int pointCount() const { return static_cast<int>(s_.remaining.size()); }
+    int scoredCount() const { return static_cast<int>(s_.scored.size()); }
+
+    void generateModels(const int* pos, std::vector<Candidate>* models) {
+        double cx[3], cy[3];
+        s_.sample.clear();
+        s_.grads.clear();
+        for (int j = 0; j < k_; ++j) {
+            const int g = s_.remaining[pos[j]];
+            cx[j] = s_.cx[g - b_];
+            cy[j] = s_.cy[g - b_];
+            s_.sample.emplace_back(cx[j], cy[j]);
+            s_.grads.emplace_back(chains_.dx[g], chains_.dy[g]);
+        }
+        if (k_ == 3)
+            solveLineImageThreePoints(model_.type, model_.hyperFocal, s_.sample, &s_.solutions);
+        else
+            solveLineImageTwoPointsGradients(model_.type, model_.hyperFocal,
+                                             params_.solver == SOLVER_2PT_FIRST ? 1 : 2, s_.sample,
+                                             s_.grads, &s_.solutions);
+        for (const LineImageCandidate& sol : s_.solutions) {
+            if (!(sol.rvl >= lo_ && sol.rvl <= hi_)) continue;
+            const double nn = norm(sol.normal);
+            if (!(nn > 0) || !std::isfinite(nn)) continue;
+            Candidate cand;
+            cand.R = sol.rvl;
+            cand.n = sol.normal / nn;
+            cand.threshold =
+                dynamicThreshold(model_, cand.R, cand.n, cx, cy, k_, params_.thresholdPx);
+            if (!(cand.threshold > 0) || !std::isfinite(cand.threshold)) continue;
+            models->push_back(cand);
+        }
+    }
+
+    int scoreModel(const Candidate& cand) const {
+        return voteAlgebraic(model_, cand, s_, b_, s_.scored, nullptr);
+    }
+
+  private:
+    const ModelEval& model_;
+    const EdgeChains& chains_;
+    const LineImageDetector::Params& params_;
+    double lo_, hi_;
+    int b_;
+    Scratch& s_;
+    int k_;
+};
+
+/** The calibrated estimator: r_vl known, the plane through the rays of two points [BC eq 12],
+    voted for by every stride-th remaining point with the first-order geometric distance in
+    pixels. */
+class CalibratedEstimator {
+  public:
+    typedef Vec3d Model;
+    CalibratedEstimator(const PointRays& rays, const std::vector<int>& local, int stride,
+                        double thresholdPx)
+        : all_(rays), local_(local), stride_(stride), thresholdPx_(thresholdPx) {}
+
+    int sampleSize() const { return 2; }
+    int pointCount() const { return static_cast<int>(local_.size()); }
+    int scoredCount() const {
+        const int m = pointCount();
+        return (m + stride_ - 1) / stride_;
+    }
+
+    void generateModels(const int* pos, std::vector<Vec3d>* models) const {
+        const int i1 = local_[pos[0]], i2 = local_[pos[1]];
+        if (!all_.valid[i1] || !all_.valid[i2]) return;
+        // Two rays span the plane [BC eq 12].
+        Vec3d n = Vec3d(all_.ax[i1], all_.ay[i1], all_.az[i1])
+                      .cross(Vec3d(all_.ax[i2], all_.ay[i2], all_.az[i2]));
+        const double nn = norm(n);
+        if (!(nn > 0)) return;
+        models->push_back(n / nn);
+    }
+
+    int scoreModel(const Vec3d& n) const {
+        int votes = 0;
+        const int m = pointCount();
+        for (int i = 0; i < m; i += stride_)
+            votes +=
+                all_.valid[local_[i]] && approximateDistance(all_, local_[i], n) < thresholdPx_;
+        return votes;
+    }
+
+  private:
+    const PointRays& all_;
+    const std::vector<int>& local_;
+    int stride_;
+    double thresholdPx_;
+};
+
 class UncalibratedBody : public ParallelLoopBody {
   public:
     UncalibratedBody(const EdgeChains& chains, const std::vector<int>& selected, int model,
@@ -297,8 +405,8 @@ class UncalibratedBody : public ParallelLoopBody {
         }
         s.remaining.resize(e - b);
         for (int i = b; i < e; ++i) s.remaining[i - b] = i;
-        const bool threePoint = params_.solver == SOLVER_3PT;
-        const int k = threePoint ? 3 : 2;
+        UncalibratedEstimator estimator(model_, chains_, params_, lo_, hi_, b, s);
+        const RansacOptions options = ransacOptions(params_, kNearlyAll);
         while (static_cast<int>(lines.size()) < params_.maxLinesPerChain &&
                static_cast<int>(s.remaining.size()) >= params_.minInliers) {
             const int m = static_cast<int>(s.remaining.size());
@@ -307,51 +415,7 @@ class UncalibratedBody : public ParallelLoopBody {
             const int stride = std::max(1, m / kScoredPoints);
             for (int i = 0; i < m; i += stride) s.scored.push_back(s.remaining[i]);
             Candidate best;
-            int bestVotes = 0, needed = params_.ransacIterations;
-            for (int attempt = 0; attempt < needed; ++attempt) {
-                int start, len, pos[3];
-                randomWindow(rng, attempt, m, params_.minInliers, start, len);
-                spreadSample(rng, start, len, k, pos);
-                double cx[3], cy[3];
-                s.sample.clear();
-                s.grads.clear();
-                for (int j = 0; j < k; ++j) {
-                    const int g = s.remaining[pos[j]];
-                    cx[j] = s.cx[g - b];
-                    cy[j] = s.cy[g - b];
-                    s.sample.emplace_back(cx[j], cy[j]);
-                    s.grads.emplace_back(chains_.dx[g], chains_.dy[g]);
-                }
-                if (threePoint)
-                    solveLineImageThreePoints(model_.type, model_.hyperFocal, s.sample,
-                                              &s.solutions);
-                else
-                    solveLineImageTwoPointsGradients(model_.type, model_.hyperFocal,
-                                                     params_.solver == SOLVER_2PT_FIRST ? 1 : 2,
-                                                     s.sample, s.grads, &s.solutions);
-                for (const LineImageCandidate& sol : s.solutions) {
-                    if (!(sol.rvl >= lo_ && sol.rvl <= hi_)) continue;
-                    const double nn = norm(sol.normal);
-                    if (!(nn > 0) || !std::isfinite(nn)) continue;
-                    Candidate cand;
-                    cand.R = sol.rvl;
-                    cand.n = sol.normal / nn;
-                    cand.threshold =
-                        dynamicThreshold(model_, cand.R, cand.n, cx, cy, k, params_.thresholdPx);
-                    if (!(cand.threshold > 0) || !std::isfinite(cand.threshold)) continue;
-                    const int votes = voteAlgebraic(model_, cand, s, b, s.scored, nullptr);
-                    if (votes > bestVotes) {
-                        bestVotes = votes;
-                        best = cand;
-                        needed = std::min(needed, neededAttempts(double(votes) / s.scored.size(), k,
-                                                                 params_.ransacIterations));
-                        needed = std::max(needed, std::min(10, params_.ransacIterations));
-                        // Nearly every point agrees: the run's own fit below does the rest.
-                        if (votes >= kNearlyAll * static_cast<double>(s.scored.size()))
-                            needed = attempt + 1;
-                    }
-                }
-            }
+            const int bestVotes = ransac(estimator, rng, options, s.candidates, &best);
             if (bestVotes < 3) break;
             // All the remaining points vote for the best candidate; its longest run is the
             // line-image. Local optimisation: r_vl and the normal fitted to the run, then the run
@@ -413,39 +477,17 @@ class CalibratedBody : public ParallelLoopBody {
         chainRays(model_, R_, chains_, c, pp_, s);
         const PointRays& all = s.chainRays;
         std::vector<int> local;  // positions in the chain of the remaining points
+        std::vector<Vec3d> normals;
+        const RansacOptions options = ransacOptions(params_, 0.0);  // no early end
         while (static_cast<int>(lines.size()) < params_.maxLinesPerChain &&
                static_cast<int>(s.remaining.size()) >= params_.minInliers) {
             const int m = static_cast<int>(s.remaining.size());
             local.resize(m);
             for (int i = 0; i < m; ++i) local[i] = s.remaining[i] - b;
             const int stride = std::max(1, m / kScoredPoints);
+            CalibratedEstimator estimator(all, local, stride, params_.thresholdPx);
             Vec3d best;
-            int bestVotes = 0, needed = params_.ransacIterations;
-            for (int attempt = 0; attempt < needed; ++attempt) {
-                int start, len, pos[2];
-                randomWindow(rng, attempt, m, params_.minInliers, start, len);
-                spreadSample(rng, start, len, 2, pos);
-                const int i1 = local[pos[0]], i2 = local[pos[1]];
-                if (!all.valid[i1] || !all.valid[i2]) continue;
-                // Two rays span the plane [BC eq 12].
-                Vec3d n = Vec3d(all.ax[i1], all.ay[i1], all.az[i1])
-                              .cross(Vec3d(all.ax[i2], all.ay[i2], all.az[i2]));
-                const double nn = norm(n);
-                if (!(nn > 0)) continue;
-                n /= nn;
-                int votes = 0;
-                for (int i = 0; i < m; i += stride)
-                    votes += all.valid[local[i]] &&
-                             approximateDistance(all, local[i], n) < params_.thresholdPx;
-                if (votes > bestVotes) {
-                    bestVotes = votes;
-                    best = n;
-                    const int scored = (m + stride - 1) / stride;
-                    needed = std::min(needed, neededAttempts(double(votes) / scored, 2,
-                                                             params_.ransacIterations));
-                    needed = std::max(needed, std::min(10, params_.ransacIterations));
-                }
-            }
+            const int bestVotes = ransac(estimator, rng, options, normals, &best);
             if (bestVotes < 2) break;
             pixelRun(best, b, params_.thresholdPx, s);
             Vec3d n = best;
