@@ -213,20 +213,25 @@ double CameraModel::maxRadius() const {
     return models::modelOps(type_).maxRadius(paramsOf(rvl_, hyperFocal_));
 }
 
+// The functions below run per pixel in the renderer and per point in the calibrated fits: each
+// looks its model up once.
 double CameraModel::elevationFromRadius(double r) const {
     if (!(r >= 0) || !std::isfinite(r)) return std::numeric_limits<double>::quiet_NaN();
-    const double rmax = maxRadius();
-    const bool closed = models::modelOps(type_).radiusIsClosed;
-    if (r > rmax || (!closed && r == rmax)) return std::numeric_limits<double>::quiet_NaN();
-    return models::modelOps(type_).elevation(r, paramsOf(rvl_, hyperFocal_));
+    const models::ModelOps& m = models::modelOps(type_);
+    const models::ModelParams p = paramsOf(rvl_, hyperFocal_);
+    const double rmax = m.maxRadius(p);
+    if (r > rmax || (!m.radiusIsClosed && r == rmax))
+        return std::numeric_limits<double>::quiet_NaN();
+    return m.elevation(r, p);
 }
 
 double CameraModel::radiusFromElevation(double phi) const {
-    const double pmax = maxElevation();
-    const bool closed = models::modelOps(type_).radiusIsClosed;
-    if (!(phi >= 0) || phi > pmax || (!closed && phi == pmax))
+    const models::ModelOps& m = models::modelOps(type_);
+    const models::ModelParams p = paramsOf(rvl_, hyperFocal_);
+    const double pmax = m.maxElevation(p);
+    if (!(phi >= 0) || phi > pmax || (!m.radiusIsClosed && phi == pmax))
         return std::numeric_limits<double>::quiet_NaN();
-    return models::modelOps(type_).radius(phi, paramsOf(rvl_, hyperFocal_));
+    return m.radius(phi, p);
 }
 
 bool CameraModel::pixelToRay(Point2d pixel, Vec3d& ray) const {
@@ -239,7 +244,7 @@ bool CameraModel::pixelToRay(Point2d pixel, Vec3d& ray) const {
         return true;
     }
     const double s = std::sin(phi) / r;
-    ray = Vec3d(s * x, s * mirrorSign() * y, std::cos(phi));
+    ray = Vec3d(s * x, s * models::modelOps(type_).mirrorSign * y, std::cos(phi));
     return true;
 }
 
@@ -255,7 +260,7 @@ bool CameraModel::rayToPixel(const Vec3d& ray, Point2d& pixel) const {
         return true;
     }
     pixel = Point2d(principalPoint_.x + r * ray[0] / rho,
-                    principalPoint_.y + mirrorSign() * r * ray[1] / rho);
+                    principalPoint_.y + models::modelOps(type_).mirrorSign * r * ray[1] / rho);
     return true;
 }
 
