@@ -6,7 +6,7 @@ file(GLOB omnilines_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 foreach(src ${omnilines_bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE omnilines::omnilines Eigen3::Eigen ${OpenCV_LIBS}
+  target_link_libraries(${name} PRIVATE omnilines::omnilines omnilines::sim Eigen3::Eigen ${OpenCV_LIBS}
                         omnilines_build_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/modules/omnilines/src
                              ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include <functional>
 #include <new>
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 #include <string>
 #include <vector>
 

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 
 int main() {
     using namespace cv::omnilines;

@@ -13,7 +13,7 @@ add_executable(omnilines_tests test_main.cpp test_support.cpp cli_runner.cpp
                storage_crosscheck.cpp ${omnilines_test_sources}
                ${PROJECT_SOURCE_DIR}/apps/omnicalib/storage_document.cpp
                ${PROJECT_SOURCE_DIR}/apps/omnicalib/progress.cpp)
-target_link_libraries(omnilines_tests PRIVATE omnilines::omnilines Catch2::Catch2 Eigen3::Eigen
+target_link_libraries(omnilines_tests PRIVATE omnilines::omnilines omnilines::sim Catch2::Catch2 Eigen3::Eigen
                       ${OpenCV_LIBS} omnilines_build_flags)
 target_include_directories(omnilines_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/omnilines/src
                            ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/omnicalib)
@@ -28,11 +28,12 @@ endif()
 catch_discover_tests(omnilines_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit
                      SKIP_REGULAR_EXPRESSION "\\[SKIPPED\\]")
 add_executable(omnilines_registry_tests test_main.cpp test_model_registry.cpp)
-target_link_libraries(omnilines_registry_tests PRIVATE omnilines::omnilines Catch2::Catch2
+target_link_libraries(omnilines_registry_tests PRIVATE omnilines::omnilines omnilines::sim
+                      Catch2::Catch2
                       Eigen3::Eigen ${OpenCV_LIBS} omnilines_build_flags)
 target_include_directories(omnilines_registry_tests PRIVATE
                            ${PROJECT_SOURCE_DIR}/modules/omnilines/src)
-catch_discover_tests(omnilines_registry_tests TEST_PREFIX "registry: " PROPERTIES LABELS unit)
+catch_discover_tests(omnilines_registry_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 # The soak tests (Catch2 tag [soak], hidden from the run above) run only when asked for:
 # `ctest -C soak -L soak` (a test restricted to the configuration "soak" is not run otherwise).
 add_test(NAME soak_detection_2000_frames COMMAND omnilines_tests "[soak]"

@@ -47,8 +47,19 @@ if((expect_shared AND (NOT shared_libs OR static_libs)) OR
   message(FATAL_ERROR "a ${LIBRARY_KIND} install should hold only the ${LIBRARY_KIND} library; "
           "found: ${shared_libs} ${static_libs}")
 endif()
+# The simulator is its own component (library, header, package files), installed with it.
+if(expect_shared)
+  file(GLOB sim_libs ${prefix}/${LIBDIR}/libomnilines_sim.so*)
+else()
+  file(GLOB sim_libs ${prefix}/${LIBDIR}/libomnilines_sim.a)
+endif()
+if(NOT sim_libs)
+  message(FATAL_ERROR "the installed package lacks the ${LIBRARY_KIND} simulator library")
+endif()
 foreach(f include/opencv2/omnilines.hpp ${LIBDIR}/cmake/omnilines/omnilinesConfig.cmake
-          ${LIBDIR}/pkgconfig/omnilines.pc share/licenses/omnilines/LICENSE bin/omnicalib)
+          ${LIBDIR}/pkgconfig/omnilines.pc share/licenses/omnilines/LICENSE bin/omnicalib
+          include/opencv2/omnilines/simulation.hpp ${LIBDIR}/pkgconfig/omnilines-sim.pc
+          ${LIBDIR}/cmake/omnilines/omnilinesSimTargets.cmake)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "the installed package lacks ${f}")
   endif()
@@ -83,7 +94,8 @@ run_checked("the find_package consumer" ${WORK_DIR}/consumer-cmake/omnilines_con
 message(STATUS "find_package consumer: ${run_output}")
 
 # 2b. The same program through pkg-config: c++ consumer.cpp $(pkg-config --cflags --libs
-# omnilines). A shared library in a non-system prefix needs a RUNPATH, as for any library.
+# omnilines-sim) (the simulator's .pc requires omnilines). A shared library in a non-system
+# prefix needs a RUNPATH, as for any library.
 find_program(PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
 set(ENV{PKG_CONFIG_PATH} "${prefix}/${LIBDIR}/pkgconfig")
 run_checked("pkg-config --modversion omnilines" ${PKG_CONFIG} --modversion omnilines)
@@ -91,7 +103,8 @@ string(STRIP "${run_output}" pc_version)
 if(NOT pc_version STREQUAL VERSION)
   message(FATAL_ERROR "omnilines.pc says version '${pc_version}', the project is ${VERSION}")
 endif()
-run_checked("pkg-config --cflags --libs omnilines" ${PKG_CONFIG} --cflags --libs omnilines)
+run_checked("pkg-config --cflags --libs omnilines-sim"
+            ${PKG_CONFIG} --cflags --libs omnilines-sim)
 separate_arguments(pc_flags UNIX_COMMAND "${run_output}")
 run_checked("pkg-config --variable=libdir omnilines" ${PKG_CONFIG} --variable=libdir omnilines)
 string(STRIP "${run_output}" pc_libdir)

@@ -9,6 +9,7 @@
 #include <limits>
 #include <opencv2/omnilines.hpp>
 #include <opencv2/omnilines/paracatadioptric_simulation.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 
 using namespace cv;
 using namespace cv::omnilines;

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 
 #include "cli_runner.hpp"
 #include "test_support.hpp"

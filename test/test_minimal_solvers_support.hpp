@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 #include <string>
 #include <vector>
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <opencv2/omnilines.hpp>
 #include <opencv2/omnilines/line_image_detector.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 #include <opencv2/omnilines/synthetic_scene.hpp>
 
 using namespace cv;

@@ -4,6 +4,7 @@
 #define OMNILINES_TEST_SUPPORT_HPP
 
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 #include <string>
 #include <vector>
 

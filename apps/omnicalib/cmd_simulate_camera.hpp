@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 #include <string>
 
 namespace omnicalib {

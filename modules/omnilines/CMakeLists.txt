@@ -29,6 +29,24 @@ file(GLOB omnilines_headers CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/include/opencv2/omnilines.hpp
      ${CMAKE_CURRENT_SOURCE_DIR}/include/opencv2/omnilines/*.hpp)
 
+# The simulator: synthetic scenes and their rendering with ground truth, synthetic line-image
+# points, the paracatadioptric point simulation of [BA §5] and the edge measurements of the
+# experiments. It is not part of the product's API (opencv2/omnilines.hpp does not include it):
+# its own library omnilines::sim, with opencv2/omnilines/simulation.hpp, which omnicalib
+# simulate, the tests, the benchmarks and the render sample link.
+file(GLOB omnilines_sim_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/synthetic_scene_*.cpp)
+foreach(name synthetic_lines para_simulation vanishing_edges)
+  list(APPEND omnilines_sim_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
+endforeach()
+set(omnilines_sim_headers "")
+foreach(name simulation synthetic_lines synthetic_scene paracatadioptric_simulation)
+  list(APPEND omnilines_sim_headers
+       ${CMAKE_CURRENT_SOURCE_DIR}/include/opencv2/omnilines/${name}.hpp)
+endforeach()
+list(REMOVE_ITEM omnilines_sources ${omnilines_sim_sources})
+list(REMOVE_ITEM omnilines_headers ${omnilines_sim_headers})
+
 add_library(omnilines ${omnilines_sources} ${omnilines_headers})
 add_library(omnilines::omnilines ALIAS omnilines)
 set_target_properties(omnilines PROPERTIES
@@ -59,14 +77,47 @@ else()
   set(omnilines_static TRUE)
 endif()
 
+add_library(omnilines_sim ${omnilines_sim_sources} ${omnilines_sim_headers})
+add_library(omnilines::sim ALIAS omnilines_sim)
+set_target_properties(omnilines_sim PROPERTIES
+  OUTPUT_NAME omnilines_sim
+  EXPORT_NAME sim
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  POSITION_INDEPENDENT_CODE ON
+  INSTALL_RPATH_USE_LINK_PATH ON)
+target_include_directories(omnilines_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(omnilines_sim PUBLIC omnilines
+                      PRIVATE $<BUILD_INTERFACE:omnilines_build_flags>)
+if(BUILD_SHARED_LIBS)
+  # Beside libomnilines in the same folder: found through $ORIGIN when installed.
+  set_target_properties(omnilines_sim PROPERTIES INSTALL_RPATH "$ORIGIN")
+endif()
+
 include(CMakePackageConfigHelpers)
 install(TARGETS omnilines EXPORT omnilinesTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(omnilines_sim_patterns "")
+foreach(h ${omnilines_sim_headers})
+  get_filename_component(h ${h} NAME)
+  list(APPEND omnilines_sim_patterns PATTERN ${h} EXCLUDE)
+endforeach()
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${omnilines_sim_patterns})
 set(omnilines_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/omnilines)
 install(EXPORT omnilinesTargets NAMESPACE omnilines:: DESTINATION ${omnilines_cmake_dir})
+# The simulator is the install component "sim" (omnicalib simulate needs it): its own export
+# set, so that an install without it still gives a complete omnilines package, and
+# find_package(omnilines COMPONENTS sim) fails cleanly where it is missing.
+install(TARGETS omnilines_sim EXPORT omnilinesSimTargets COMPONENT sim
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${omnilines_sim_headers} COMPONENT sim
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/opencv2/omnilines)
+install(EXPORT omnilinesSimTargets NAMESPACE omnilines:: COMPONENT sim
+        DESTINATION ${omnilines_cmake_dir})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/omnilinesConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/omnilinesConfig.cmake INSTALL_DESTINATION ${omnilines_cmake_dir})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/omnilinesConfigVersion.cmake
@@ -91,3 +142,11 @@ install(CODE "
   set(OMNILINES_PC_DESCRIPTION \"${PROJECT_DESCRIPTION}\")
   set(OMNILINES_PC_REQUIRES \"${omnilines_pc_requires}\")
   include(\"${PROJECT_SOURCE_DIR}/cmake/OmnilinesPkgConfig.cmake\")")
+# omnilines-sim.pc for the simulator (Requires: omnilines).
+install(CODE "
+  set(OMNILINES_PC_TEMPLATE \"${PROJECT_SOURCE_DIR}/cmake/omnilines-sim.pc.in\")
+  set(OMNILINES_PC_OUTPUT \"${CMAKE_CURRENT_BINARY_DIR}/omnilines-sim.pc\")
+  set(OMNILINES_PC_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+  set(OMNILINES_PC_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+  set(OMNILINES_PC_VERSION \"${PROJECT_VERSION}\")
+  include(\"${PROJECT_SOURCE_DIR}/cmake/OmnilinesPkgConfig.cmake\")" COMPONENT sim)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <opencv2/omnilines.hpp>
+#include <opencv2/omnilines/simulation.hpp>
 
 int main() {
     using namespace cv::omnilines;

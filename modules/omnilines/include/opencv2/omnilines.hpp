@@ -30,11 +30,8 @@ calibrates the camera from them, from a single image and without a calibration t
 #include <opencv2/omnilines/model_selection.hpp>
 #include <opencv2/omnilines/multi_image_calibration.hpp>
 #include <opencv2/omnilines/paracatadioptric_calibrator.hpp>
-#include <opencv2/omnilines/paracatadioptric_simulation.hpp>
 #include <opencv2/omnilines/principal_point.hpp>
 #include <opencv2/omnilines/rectification.hpp>
-#include <opencv2/omnilines/synthetic_lines.hpp>
-#include <opencv2/omnilines/synthetic_scene.hpp>
 #include <opencv2/omnilines/vanishing_points.hpp>
 
 #endif
