@@ -116,6 +116,12 @@ static double monotoneRoot(const Polynomial& p, const Polynomial& dp, double a, 
     return x;
 }
 
+// Why not Eigen's PolynomialSolver (companion-matrix eigenvalues, already a dependency):
+// measured by bench/bench_polynomial_roots on 19725 exact samples of the equisolid three-point
+// polynomial (degree 8 in w = r_vl^2, 16 in r_vl), both find the true root to 1e-6 about as
+// often (this finder in 99.75 % of the samples, Eigen in 99.76 %), and this finder is 3x faster
+// (8.4 us a call against 25.5 us, and 19 against 59 in a more loaded run, on a shared 2-core
+// machine) with no allocation, where the solvers run thousands of times per image in RANSAC.
 int realRootsInInterval(const Polynomial& pIn, double lo, double hi, double* roots) {
     Polynomial p = pIn;
     p.degree = effectiveDegree(pIn);
