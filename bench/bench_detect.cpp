@@ -7,13 +7,17 @@
 // Usage: bench_detect [--runs N] [--image PATH --model NAME [--principal-point U,V]
 //                     [--hyper-focal F]]
 // Without --image, renders the synthetic corridor (axis along the corridor, r_vl = 0.7 of the
-// half-diagonal, field of view 210 deg) for every model.
+// half-diagonal, field of view 210 deg) for every model. A last table times, on one thread and
+// with a new detector per call (as one omnicalib detect runs), a detection with the point given,
+// the principal-point estimate (what a plain `omnicalib detect IMAGE` runs) and `--model auto`
+// with the point estimated (selectCameraModel).
 #include <functional>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/omnilines/model_selection.hpp>
+#include <opencv2/omnilines/principal_point.hpp>
 
-#include "detector_internal.hpp"
 #include "exp_detect_common.hpp"
 
 using namespace detect_exp;
@@ -50,10 +54,12 @@ Timing measure(const cv::Mat& image, int model, cv::Point2d pp, double hf, int r
             t0 = nowMs();
             det->detect(image, model, pp, res);
             d.push_back(nowMs() - t0);
-            if (threads == 1)
-                for (const cv::omnilines::detection::StageTime& s :
-                     cv::omnilines::detection::lastStageTimes(*det))
-                    stages[s.stage].push_back(s.milliseconds);
+            if (threads == 1) {
+                std::vector<cv::String> names;
+                std::vector<double> ms;
+                det->getStageTimes(names, ms);
+                for (size_t k = 0; k < names.size(); ++k) stages[names[k]].push_back(ms[k]);
+            }
         }
         t.canny[threads - 1][0] = median(c);
         t.canny[threads - 1][1] = *std::min_element(c.begin(), c.end());
@@ -63,6 +69,36 @@ Timing measure(const cv::Mat& image, int model, cv::Point2d pp, double hf, int r
     }
     t.lines = res.lines.size();
     return t;
+}
+
+//! One-thread medians (ms) of a fresh detection with the point given, the estimate, --model auto.
+struct DefaultTiming {
+    double given = 0, estimate = 0, automatic = 0;
+};
+
+DefaultTiming measureDefaults(const cv::Mat& image, int model, cv::Point2d pp, double hf,
+                              int runs) {
+    cv::setNumThreads(1);
+    LineImageDetector::Params p;
+    p.hyperFocal = hf;
+    std::vector<double> g, e, a;
+    for (int i = 0; i < runs; ++i) {
+        DetectionResult res;
+        PrincipalPointEstimate est;
+        ModelSelection sel;
+        double t0 = nowMs();
+        LineImageDetector::create(p)->detect(image, model, pp, res);
+        g.push_back(nowMs() - t0);
+        t0 = nowMs();
+        estimatePrincipalPoint(LineImageDetector::create(p), image, model, res, est);
+        e.push_back(nowMs() - t0);
+        ModelSelectionParams sp;
+        sp.estimatePrincipalPoint = true;
+        t0 = nowMs();
+        selectCameraModel(LineImageDetector::create(p), image, sp, res, sel, est);
+        a.push_back(nowMs() - t0);
+    }
+    return DefaultTiming{median(g), median(e), median(a)};
 }
 
 void print(const std::string& what, const Timing& t) {
@@ -89,6 +125,8 @@ int main(int argc, char** argv) {
         "| detect 1 thread / Canny 1 thread | detect 2 threads / Canny 1 thread | "
         "line-images |\n|---|---|---|---|---|---|---|---|\n");
     std::vector<std::pair<std::string, Timing> > all;
+    std::vector<DefaultTiming> defaults;
+    const int defaultRuns = std::max(3, runs / 5);
     if (args.has("image")) {
         const cv::Mat img = cv::imread(args.get("image", ""), cv::IMREAD_GRAYSCALE);
         if (img.empty()) {
@@ -105,6 +143,7 @@ int main(int argc, char** argv) {
         all.emplace_back(slash == std::string::npos ? path : path.substr(slash + 1),
                          measure(img, model, pp, hf, runs));
         print(all.back().first, all.back().second);
+        defaults.push_back(measureDefaults(img, model, pp, hf, defaultRuns));
     } else {
         const cv::Size size(1024, 768);
         const cv::Point2d pp(511.5, 383.5);
@@ -119,6 +158,7 @@ int main(int argc, char** argv) {
             all.emplace_back(cameraModelName(model) + " (rendered)",
                              measure(img.image, model, pp, hf, runs));
             print(all.back().first, all.back().second);
+            defaults.push_back(measureDefaults(img.image, model, pp, hf, defaultRuns));
             std::fflush(stdout);
         }
     }
@@ -133,5 +173,14 @@ int main(int argc, char** argv) {
         for (const auto& kv : a.second.stages) std::printf(" %.1f |", kv.second);
         std::printf("\n");
     }
+    std::printf(
+        "\nOne thread, a new detector per call, median over %d runs, milliseconds.\n\n| image | "
+        "detect, point given | estimatePrincipalPoint | estimate / given | --model auto, point "
+        "estimated |\n|---|---|---|---|---|\n",
+        defaultRuns);
+    for (size_t i = 0; i < all.size(); ++i)
+        std::printf("| %s | %.0f | %.0f | %.1fx | %.0f |\n", all[i].first.c_str(),
+                    defaults[i].given, defaults[i].estimate,
+                    defaults[i].estimate / defaults[i].given, defaults[i].automatic);
     return 0;
 }

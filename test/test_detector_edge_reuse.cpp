@@ -3,6 +3,7 @@
 // detect() of the same image, gives exactly what a fresh detector gives; another image or other
 // edge settings compute the edges again (the key is the image's pixels, the settings reset it).
 #include <catch2/catch.hpp>
+#include <opencv2/omnilines/model_selection.hpp>
 #include <opencv2/omnilines/synthetic_scene.hpp>
 
 #include "test_support.hpp"
@@ -87,4 +88,54 @@ TEST_CASE("findValidArea, and the edges kept for the next detection of the same 
     CHECK_THROWS_AS(det->findValidArea(a.image, pp, area, cv::noArray(),
                                        cv::Mat(10, 10, CV_8UC1, cv::Scalar(255))),
                     cv::Exception);
+}
+
+TEST_CASE("getStageTimes: one entry per stage of the last detection, in order", "[detector]") {
+    const cv::Point2d pp(325.5, 236.5);
+    const SyntheticImage a = render(pp, 3);
+    const cv::Ptr<LineImageDetector> det = LineImageDetector::create();
+    std::vector<cv::String> names;
+    std::vector<double> ms;
+    det->getStageTimes(names, ms);
+    CHECK(names.empty());  // before the first call
+    DetectionResult r;
+    det->detect(a.image, MODEL_EQUIANGULAR, pp, r);
+    det->getStageTimes(names, ms);
+    REQUIRE(names.size() == ms.size());
+    REQUIRE(names.size() >= 8);
+    CHECK(names.front() == "input");
+    CHECK(names.back() == "line statistics");
+    const std::vector<cv::String> order = {"input", "valid area", "edge chains", "ransac",
+                                           "refinement"};
+    size_t at = 0;
+    for (const cv::String& n : names)
+        if (at < order.size() && n == order[at]) ++at;
+    CHECK(at == order.size());
+    for (double t : ms) CHECK(t >= 0);
+}
+
+TEST_CASE("selectCameraModel with the point estimated: the right family, two estimates at most",
+          "[model_selection]") {
+    // The equiangular render of this file, its point 6 px off the image centre: the candidates
+    // are detected at the border's centre, the two best are estimated, the rest scored there.
+    const cv::Point2d pp(325.5, 236.5);
+    const SyntheticImage a = render(pp, 3);
+    ModelSelectionParams sp;
+    sp.estimatePrincipalPoint = true;
+    DetectionResult result;
+    ModelSelection selection;
+    PrincipalPointEstimate estimate;
+    selectCameraModel(LineImageDetector::create(), a.image, sp, result, selection, estimate);
+    REQUIRE(result.found());
+    CHECK(selection.family == "equiangular");
+    CHECK(estimate.status == PRINCIPAL_POINT_ESTIMATED);
+    CHECK(cv::norm(estimate.principalPoint - pp) < 2.0);
+    CHECK(std::abs(result.rvl / 250 - 1) < 0.01);
+    int estimated = 0;
+    for (const ModelCandidate& c : selection.candidates) {
+        estimated += c.ownPointEstimated ? 1 : 0;
+        if (c.model == selection.model) CHECK(c.ownPointEstimated);
+    }
+    CHECK(estimated >= 1);
+    CHECK(estimated <= 2);
 }

@@ -143,10 +143,24 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
         if (name) times_.push_back(StageTime{name, 0.0});
         stageStart_ = now;
     }
-    std::vector<StageTime> times_;
-    DetectorDiagnostics diagnostics_;
+
+    void getStageTimes(std::vector<String>& stages,
+                       std::vector<double>& milliseconds) const override {
+        stages.clear();
+        milliseconds.clear();
+        for (const StageTime& t : times_) {
+            stages.push_back(t.stage);
+            milliseconds.push_back(t.milliseconds);
+        }
+    }
 
   private:
+    //! Wall time of one stage of the last call.
+    struct StageTime {
+        const char* stage;
+        double milliseconds;
+    };
+    std::vector<StageTime> times_;
     int64 stageStart_ = 0;
     Params params_;
     Mat gray_, userMask_, valid_;
@@ -279,7 +293,6 @@ void dropShortLines(const EdgeChains& chains, const ModelEval& m, Point2d pp,
 void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, DetectionResult& result,
                                    InputArray mask) {
     times_.clear();
-    diagnostics_ = DetectorDiagnostics();
     stage("input");
     checkInputs(image, model, pp, mask);
     const Size fullSize = gray_.size();
@@ -450,10 +463,6 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
     result.rvlMedian = consensus.rvl;
     result.rvlSigma = consensus.sigma;
     const double Rmed = consensus.rvl;
-    diagnostics_.votes = votes;
-    diagnostics_.consensus = consensus;
-    diagnostics_.voteInliers.clear();
-    for (const ChainLine& l : stage1_) diagnostics_.voteInliers.push_back(l.inliers.size());
 
     // Stage 6: joint refinement over the line-images that agree with the consensus, at most
     // kMaxCalibrationLines of them, the most informative: more add time, not accuracy.
@@ -495,7 +504,6 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
         const bool agrees = std::abs(Rref - Rmed) <= 2 * consensus.sigma + 1e-3 * Rmed;
         result.refined = ok && agrees;
         if (result.refined) R = Rref;
-        diagnostics_.refinedRvl = Rref;
     }
 
     // Re-extraction with the final calibration, over every chain.
@@ -522,18 +530,6 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
 }
 
 }  // namespace
-
-namespace detection {
-std::vector<StageTime> lastStageTimes(const LineImageDetector& detector) {
-    const auto* impl = dynamic_cast<const LineImageDetectorImpl*>(&detector);
-    return impl ? impl->times_ : std::vector<StageTime>();
-}
-
-DetectorDiagnostics lastDiagnostics(const LineImageDetector& detector) {
-    const auto* impl = dynamic_cast<const LineImageDetectorImpl*>(&detector);
-    return impl ? impl->diagnostics_ : DetectorDiagnostics();
-}
-}  // namespace detection
 
 Ptr<LineImageDetector> LineImageDetector::create(const Params& params) {
     return makePtr<LineImageDetectorImpl>(params);

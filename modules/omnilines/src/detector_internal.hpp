@@ -264,14 +264,6 @@ double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvl
                      const EdgeChains& chains, std::vector<ChainLine>& lines,
                      Point2d principalPoint, const LineImageDetector::Params& params, bool& ok);
 
-//! Wall time of one stage of the last LineImageDetector::detect() call.
-struct StageTime {
-    const char* stage;
-    double milliseconds;
-};
-//! The stage times of @p detector's last detect() call (for the speed benchmark).
-std::vector<StageTime> lastStageTimes(const LineImageDetector& detector);
-
 //! A 64-bit mix of (seed, index), the seed of one chain's generator.
 uint64_t chainSeed(int seed, int index);
 

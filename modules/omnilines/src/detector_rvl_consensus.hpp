@@ -55,16 +55,6 @@ method of moments (DerSimonian and Laird) over them, and the mean weighted by
 sigma do not vote; with none left, the plain median is returned with an infinite sigma. */
 RvlConsensus combineRvlVotes(const std::vector<RvlVote>& votes, double rejectZ = 3.0);
 
-//! What the r_vl stage of the last LineImageDetector::detect() saw, for experiments.
-struct DetectorDiagnostics {
-    std::vector<RvlVote> votes;       //!< one per line-image of stage 5 (after joining)
-    std::vector<size_t> voteInliers;  //!< their point counts
-    RvlConsensus consensus;           //!< the votes combined
-    double refinedRvl = 0;            //!< the joint refinement's r_vl (0 when not run)
-};
-//! The diagnostics of @p detector's last detect() call.
-DetectorDiagnostics lastDiagnostics(const LineImageDetector& detector);
-
 }  // namespace detection
 }  // namespace omnilines
 }  // namespace cv

@@ -8,9 +8,11 @@
 // right model cannot be followed by one curve of a wrong model, whatever its r_vl.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/omnilines/model_selection.hpp>
 
 #include "detector_internal.hpp"
+#include "principal_point_internal.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -83,6 +85,48 @@ double scoreOnSets(const DetectionResult& d, const EdgeChains& sets, double tau,
     return count ? sum / count : tau2;
 }
 
+//! Every detection's score on the common sets of all of them.
+std::vector<double> scoreAll(const std::vector<DetectionResult>& dets, double tau) {
+    EdgeChains sets;
+    commonSets(dets, sets);
+    std::vector<double> scores(dets.size());
+    for (size_t i = 0; i < dets.size(); ++i) {
+        double refitted;
+        scores[i] = scoreOnSets(dets[i], sets, tau, refitted);
+    }
+    return scores;
+}
+
+/** The principal point of a selection: @p dets were detected at the estimate's start. The point
+    is estimated for the two best candidates there, and each of them is scored at its own point;
+    the others, which fit the line-images worse already, are scored at the best one's point
+    (their detections moved there, r_vl and normals refitted by scoreOnSets). Two estimates
+    instead of one per candidate (3.4 s on the README's sample with four candidates). Estimating
+    only the best one and scoring the rest at its point was tried: a wrong model and its own
+    point, a few pixels off, then beat the right model at that point (stereographic found 50 %
+    of the time instead of 80 %, doc/principal-point-and-model.md). */
+void estimateForBest(LineImageDetector& detector, const Mat& image, const Mat& mask,
+                     const std::vector<int>& models, const ModelSelectionParams& params,
+                     std::vector<DetectionResult>& dets, std::vector<PrincipalPointEstimate>& ests,
+                     std::vector<bool>& estimated, std::vector<double>& scores) {
+    const Ptr<LineImageDetector> ptr(&detector, [](LineImageDetector*) {});
+    const int kEstimated = 2;
+    for (int k = 0; k < kEstimated; ++k) {
+        int best = -1;
+        for (size_t i = 0; i < dets.size(); ++i)
+            if (!estimated[i] && dets[i].found() && (best < 0 || scores[i] < scores[best]))
+                best = static_cast<int>(i);
+        if (best < 0) break;
+        estimatePrincipalPoint(ptr, image, models[best], dets[best], ests[best], mask,
+                               params.principalPointParams);
+        estimated[best] = true;
+        if (k == 0)
+            for (size_t i = 0; i < dets.size(); ++i)
+                if (!estimated[i]) dets[i].principalPoint = dets[best].principalPoint;
+    }
+    scores = scoreAll(dets, params.tauPx);
+}
+
 }  // namespace
 
 std::string cameraModelFamily(int model) {
@@ -121,26 +165,28 @@ void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageI
         models.push_back(m);
         families.push_back(f);
     }
-    std::vector<DetectionResult> dets(models.size());
-    std::vector<PrincipalPointEstimate> ests(models.size());
-    for (size_t i = 0; i < models.size(); ++i) {
-        if (params.estimatePrincipalPoint) {
-            estimatePrincipalPoint(detector, image, models[i], dets[i], ests[i], mask,
-                                   params.principalPointParams);
-        } else {
-            detector->detect(image, models[i], params.principalPoint, dets[i], mask);
-            ests[i].principalPoint = params.principalPoint;
-            ests[i].start = params.principalPoint;
-            ests[i].status = PRINCIPAL_POINT_GIVEN;
-        }
-    }
     if (!(params.tauPx > 0) || !std::isfinite(params.tauPx))
         CV_Error(Error::StsBadArg, "selectCameraModel: tauPx must be a finite number > 0");
-    EdgeChains sets;
-    commonSets(dets, sets);
-    std::vector<double> scores(models.size()), refitted(models.size());
-    for (size_t i = 0; i < models.size(); ++i)
-        scores[i] = scoreOnSets(dets[i], sets, params.tauPx, refitted[i]);
+    std::vector<DetectionResult> dets(models.size());
+    std::vector<PrincipalPointEstimate> ests(models.size());
+    std::vector<bool> estimated(models.size(), false);
+    // Every candidate is detected at one point: the given one, or the start of the estimate
+    // (the outer border's centre, else the image centre). With the edges cached by the
+    // detector these detections cost little next to an estimate.
+    PrincipalPointEstimate start;
+    const Point2d at = params.estimatePrincipalPoint
+                           ? principalPointStart(*detector, image, mask, start)
+                           : params.principalPoint;
+    for (size_t i = 0; i < models.size(); ++i) {
+        detector->detect(image, models[i], at, dets[i], mask);
+        ests[i] = start;
+        ests[i].principalPoint = at;
+        ests[i].start = at;
+        ests[i].status = PRINCIPAL_POINT_GIVEN;
+    }
+    std::vector<double> scores = scoreAll(dets, params.tauPx);
+    if (params.estimatePrincipalPoint)
+        estimateForBest(*detector, image, mask, models, params, dets, ests, estimated, scores);
     selection = ModelSelection();
     std::vector<size_t> order;
     for (size_t i = 0; i < models.size(); ++i) {
@@ -152,6 +198,7 @@ void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageI
         c.lines = static_cast<int>(dets[i].lines.size());
         c.principalPoint = dets[i].principalPoint;
         c.principalPointStatus = ests[i].status;
+        c.ownPointEstimated = estimated[i];
         selection.candidates.push_back(c);
         if (dets[i].found()) order.push_back(i);
     }

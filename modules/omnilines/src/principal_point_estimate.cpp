@@ -10,6 +10,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines/principal_point.hpp>
 
+#include "principal_point_internal.hpp"
+
 namespace cv {
 namespace omnilines {
 
@@ -211,6 +213,39 @@ bool fitValidAreaCircle(InputArray maskIn, Point2d& centre, double& radius) {
     return true;
 }
 
+namespace detection {
+
+Point2d principalPointStart(LineImageDetector& detector, const Mat& image, const Mat& mask,
+                            PrincipalPointEstimate& estimate) {
+    const Point2d centre((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
+    // The valid area at the image centre gives the outer border (the lens circle or the mirror
+    // rim), whose centre is the physical prior of the principal point; its edges are kept by
+    // the detector for the detections that follow. A user mask's border is fitted instead.
+    ValidArea area;
+    Mat valid;
+    detector.findValidArea(image, centre, area, valid, mask);
+    Point2d circle;
+    double radius = 0;
+    if (area.outerFound) {
+        circle = area.outerCentre;
+        radius = area.outerRadius;
+        estimate.validAreaCircleFound = true;
+    } else {
+        estimate.validAreaCircleFound = !valid.empty() && fitValidAreaCircle(valid, circle, radius);
+    }
+    if (estimate.validAreaCircleFound) {
+        estimate.validAreaCentre = circle;
+        estimate.validAreaRadius = radius;
+    }
+    const bool inside = estimate.validAreaCircleFound && circle.x >= 0 && circle.y >= 0 &&
+                        circle.x <= image.cols - 1 && circle.y <= image.rows - 1;
+    estimate.startName = inside ? "valid_area_circle" : "image_centre";
+    estimate.start = inside ? circle : centre;
+    return estimate.start;
+}
+
+}  // namespace detection
+
 void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray imageIn, int model,
                             DetectionResult& result, PrincipalPointEstimate& estimate,
                             InputArray maskIn, const PrincipalPointParams& p) {
@@ -228,29 +263,9 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
     if (image.empty()) CV_Error(Error::StsBadArg, "estimatePrincipalPoint: empty image");
     estimate = PrincipalPointEstimate();
     const Point2d centre((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
-    // The valid area at the image centre gives the outer border (the lens circle or the mirror
-    // rim), whose centre is the physical prior of the principal point; its edges are kept by
-    // the detector for the rounds that follow. A user mask's border is fitted instead.
-    ValidArea area;
-    Mat valid;
-    detector->findValidArea(image, centre, area, valid, mask);
-    Point2d circle;
-    double radius = 0;
-    if (area.outerFound) {
-        circle = area.outerCentre;
-        radius = area.outerRadius;
-        estimate.validAreaCircleFound = true;
-    } else {
-        estimate.validAreaCircleFound = !valid.empty() && fitValidAreaCircle(valid, circle, radius);
-    }
-    if (estimate.validAreaCircleFound) {
-        estimate.validAreaCentre = circle;
-        estimate.validAreaRadius = radius;
-    }
+    const Point2d circle = detection::principalPointStart(*detector, image, mask, estimate);
     std::vector<Run> runs;
-    const bool circleInside = estimate.validAreaCircleFound && circle.x >= 0 && circle.y >= 0 &&
-                              circle.x <= image.cols - 1 && circle.y <= image.rows - 1;
-    if (p.startFromValidArea && circleInside) {
+    if (p.startFromValidArea && estimate.startName == "valid_area_circle") {
         Run r;
         r.start = circle;
         r.name = "valid_area_circle";

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// Internals of the principal-point refinement (detector_principal_point.cpp), exposed for the
-// finite-difference test.
+// Internals of the principal-point estimate: the refinement's residual
+// (detector_principal_point.cpp, exposed for the finite-difference test) and the start
+// (principal_point_estimate.cpp, shared with model selection).
 #ifndef OMNILINES_SRC_PRINCIPAL_POINT_INTERNAL_HPP
 #define OMNILINES_SRC_PRINCIPAL_POINT_INTERNAL_HPP
+
+#include <opencv2/omnilines/principal_point.hpp>
 
 #include "detector_internal.hpp"
 
@@ -16,6 +19,14 @@ namespace detection {
     de/dv0 = -de/dcy. Derivation: doc/principal-point-and-model.md. */
 double residualWithPointGradient(const ModelEval& m, double cx, double cy, double R, const Vec3d& n,
                                  Vec3d* dn, double* dR, Vec2d* dc);
+
+/** The start of a principal-point estimate: the centre of the outer border (the lens circle or
+    mirror rim from LineImageDetector::findValidArea(), or a circle fitted to the user mask's
+    border) when it lies inside the image, the image centre otherwise. Fills the valid-area
+    fields of @p estimate and its start and startName. The detector keeps the image's edges for
+    the detections that follow. */
+Point2d principalPointStart(LineImageDetector& detector, const Mat& image, const Mat& mask,
+                            PrincipalPointEstimate& estimate);
 
 }  // namespace detection
 }  // namespace omnilines

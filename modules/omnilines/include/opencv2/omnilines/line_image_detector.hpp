@@ -266,6 +266,14 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
         the kappa selection kept it. Indices match DetectedLineImage::chain. */
     CV_WRAP virtual void getEdgeChains(CV_OUT std::vector<std::vector<Point2f> >& chains,
                                        CV_OUT std::vector<int>& selected) const = 0;
+    /** @brief The wall time of each stage of the last detect() call, in the order they ran:
+        "input" (checks, grey conversion, pyramid level), "valid area" (with the Sobel and
+        Canny edges, unless those of the same pixels were kept from the previous call),
+        "edge chains", "chain selection", "ransac", "curved", "join" (when pieces were
+        joined), "votes", "refinement", "re-extraction", "line statistics". Empty before the
+        first call. For profiling: bench_detect prints them as a table. */
+    CV_WRAP virtual void getStageTimes(CV_OUT std::vector<String>& stages,
+                                       CV_OUT std::vector<double>& milliseconds) const = 0;
 };
 
 /** @brief Draws a detection over an image (converted to BGR if it is grey).

@@ -29,7 +29,11 @@ struct CV_EXPORTS_W_SIMPLE ModelSelectionParams {
         orthographic, equisolid, and hyper when the detector's Params::hyperFocal is set
         (stereographic is para's family). One model per family is run: the first listed. */
     CV_PROP_RW std::vector<int> candidates;
-    //! Estimate the principal point per candidate (estimatePrincipalPoint) instead of using it.
+    /** Estimate the principal point instead of using principalPoint: every candidate is
+        detected at the estimate's start (the outer border's centre, else the image centre) and
+        scored; the point is estimated (estimatePrincipalPoint) for the best one, the others
+        are scored at that point, and when one of them wins there its point is estimated too
+        and both are scored at their own points. */
     CV_PROP_RW bool estimatePrincipalPoint = false;
     //! The principal point when it is not estimated.
     CV_PROP_RW Point2d principalPoint;
@@ -46,6 +50,10 @@ struct CV_EXPORTS_W_SIMPLE ModelCandidate {
     CV_PROP_RW int lines = 0;           //!< its line-images
     CV_PROP_RW Point2d principalPoint;  //!< the principal point it used
     CV_PROP_RW int principalPointStatus = PRINCIPAL_POINT_GIVEN;  //!< a PrincipalPointStatus
+    /** With ModelSelectionParams::estimatePrincipalPoint: false when the candidate's own point
+        was not estimated (it was scored at the best candidate's estimated point, which
+        principalPoint then is; its status is given). */
+    CV_PROP_RW bool ownPointEstimated = false;
 };
 
 //! What selectCameraModel() chose.
