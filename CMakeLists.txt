@@ -63,5 +63,16 @@ endif()
 if(OMNILINES_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# The Python module `omnilines` (python/, doc/python.md): OMNILINES_PYTHON=AUTO|ON|OFF.
+include(cmake/OmnilinesPython.cmake)
+if(omnilines_python_build)
+  add_subdirectory(python)
+elseif(OMNILINES_BUILD_TESTS)
+  # Shown as skipped, with the reason, rather than silently missing from the suite.
+  add_test(NAME "python: skipped"
+           COMMAND ${CMAKE_COMMAND} -E echo "Python tests skipped: ${omnilines_python_why}")
+  set_tests_properties("python: skipped" PROPERTIES LABELS python SKIP_REGULAR_EXPRESSION
+                       "Python tests skipped")
+endif()
 
 add_subdirectory(doc)
