@@ -69,9 +69,9 @@ if(omnilines_python_build)
   add_subdirectory(python)
 elseif(OMNILINES_BUILD_TESTS)
   # Shown as skipped, with the reason, rather than silently missing from the suite.
-  add_test(NAME "python: skipped"
+  add_test(NAME python_skipped
            COMMAND ${CMAKE_COMMAND} -E echo "Python tests skipped: ${omnilines_python_why}")
-  set_tests_properties("python: skipped" PROPERTIES LABELS python SKIP_REGULAR_EXPRESSION
+  set_tests_properties(python_skipped PROPERTIES LABELS python SKIP_REGULAR_EXPRESSION
                        "Python tests skipped")
 endif()
 

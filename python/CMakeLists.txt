@@ -10,7 +10,8 @@ pybind11_add_module(omnilines_python MODULE NO_EXTRAS
   src/barreto.cpp src/files.cpp
   ${omnicalib_dir}/cli_common.cpp ${omnicalib_dir}/detection_yaml.cpp
   ${omnicalib_dir}/detect_choices.cpp ${omnicalib_dir}/calibration_yaml.cpp
-  ${omnicalib_dir}/para_calibration_file.cpp ${omnicalib_dir}/yaml_guard.cpp)
+  ${omnicalib_dir}/para_calibration_file.cpp ${omnicalib_dir}/yaml_guard.cpp
+  ${omnicalib_dir}/output_files.cpp ${omnicalib_dir}/storage_document.cpp)
 target_include_directories(omnilines_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${omnicalib_dir})
 target_link_libraries(omnilines_python PRIVATE omnilines::omnilines ${OpenCV_LIBS}
                       omnilines_build_flags)
@@ -47,15 +48,15 @@ endif()
 foreach(t ${python_tests})
   get_filename_component(name ${t} NAME_WE)
   if(rc EQUAL 0)
-    add_test(NAME "python: ${name}"
+    add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-    set_tests_properties("python: ${name}" PROPERTIES ENVIRONMENT "${python_test_env}"
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_test_env}"
                          LABELS python TIMEOUT 900)
   else()
-    add_test(NAME "python: ${name}"
+    add_test(NAME python_${name}
              COMMAND ${CMAKE_COMMAND} -E echo "skipped: ${Python3_EXECUTABLE} has no pytest (Debian: python3-pytest)")
-    set_tests_properties("python: ${name}" PROPERTIES LABELS python
+    set_tests_properties(python_${name} PROPERTIES LABELS python
                          SKIP_REGULAR_EXPRESSION "skipped: ")
   endif()
 endforeach()

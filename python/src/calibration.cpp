@@ -43,7 +43,7 @@ void bindCalibration(py::module_& m) {
                                       "One calibration of a camera from several of its images.")
         .def("found", &MultiImageCalibration::found)
         .def("camera", &MultiImageCalibration::camera,
-             "The CameraModel; RuntimeError if nothing was found.")
+             "The CameraModel; ValueError if nothing was found.")
         .def_property_readonly(
             "model", [](const MultiImageCalibration& c) { return cameraModelName(c.model); })
         .def_property_readonly("image_size",

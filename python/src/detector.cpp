@@ -246,7 +246,7 @@ void bindDetector(py::module_& m) {
             "True when at least one line-image was found and r_vl is valid.")
         .def(
             "camera", [](const Detection& d) { return d.result.camera(); },
-            "The calibrated CameraModel; RuntimeError if nothing was found.")
+            "The calibrated CameraModel; ValueError if nothing was found.")
         .def_property_readonly("model",
                                [](const Detection& d) { return cameraModelName(d.result.model); })
         .def_property_readonly(

@@ -11,6 +11,7 @@
 #include "convert.hpp"
 #include "detection.hpp"
 #include "detection_yaml.hpp"
+#include "output_files.hpp"
 
 namespace omnipy {
 
@@ -59,15 +60,14 @@ void writeDetectionFile(const std::string& path, const Detection& d, const std::
     prov.solver = omnicalib::solverName(d.solver);
     prov.seed = d.seed;
     prov.inlierPoints = inlierPoints;
-    // As omnicalib: written to a temporary beside it, then renamed over it.
-    const std::string tmp = omnicalib::temporaryPathFor(path);
-    {
-        cv::FileStorage fs(tmp, cv::FileStorage::WRITE);
-        if (!fs.isOpened()) omnicalib::couldNotDo("could not write '" + path + "'");
+    // omnicalib's own writer: the same text (YAML 1.2, JSON or XML by the extension), written
+    // to a temporary beside the file and renamed over it.
+    omnicalib::OutputFiles out;
+    out.writeStorage(path, [&](cv::FileStorage& fs) {
         omnicalib::writeDetection(fs, d.result, prov);
         omnicalib::writeDetectionChoices(fs, d.choices);
-    }
-    omnicalib::commitTemporary(tmp, path);
+    });
+    out.commit();
 }
 
 }  // namespace
