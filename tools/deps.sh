@@ -7,7 +7,9 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config ccache libopencv-dev libeigen3-dev libnlopt-cxx-dev
           libcli11-dev catch2 gnuplot-nox doxygen
           clang libclang-rt-14-dev
-          python3-yaml)  # the second YAML reader of the file-format tests (/usr/bin/python3)
+          python3-yaml   # the second YAML reader of the file-format tests (/usr/bin/python3)
+          python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module (python/)
+          python3-opencv)  # cv2 beside it: the Python tests read images as users do
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -3,6 +3,7 @@
 // drawDetection for Python. detect() releases the GIL; one detector serialises its own calls.
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -20,6 +21,9 @@ using namespace cv::omnilines;
 using Params = LineImageDetector::Params;
 
 namespace {
+
+//! Seconds of the C++ work of the last detect() call of this process (python/bench/overhead.py).
+std::atomic<double> lastDetectSeconds{0};
 
 //! A C++ detector keeps buffers between calls, so one instance runs one detection at a time.
 struct Detector {
@@ -53,6 +57,7 @@ Detection run(Detector& d, const Inputs& in) {
     Detection out;
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(d.busy);
+    const auto t0 = std::chrono::steady_clock::now();
     const Params p = d.impl->getParams();
     out.solver = p.solver;
     out.seed = p.seed;
@@ -70,6 +75,8 @@ Detection run(Detector& d, const Inputs& in) {
     } else {
         estimatePrincipalPoint(d.impl, in.image, in.model, out.result, est, in.mask);
     }
+    lastDetectSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }
 
@@ -416,6 +423,9 @@ void bindDetector(py::module_& m) {
         "(thin) and inlier arc (thick), the vanishing-line circle (dashed) and the principal "
         "point. The input is not modified.");
 
+    m.def(
+        "_last_detect_seconds", []() { return lastDetectSeconds.load(); },
+        "For python/bench/overhead.py: the seconds the C++ calls of the last detect() took.");
     m.def(
         "_time_detect_cpp",
         [](Detector& d, py::handle image, py::handle model, py::handle pp, int repeats) {
