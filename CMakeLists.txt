@@ -43,6 +43,9 @@ if(OMNILINES_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps/omnicalib)
 endif()
+# The Python module `omnilines` (python/, doc/python.md): OMNILINES_PYTHON=AUTO|ON|OFF; decided
+# here, before test/ (whose package tests import the installed module), added below.
+include(cmake/OmnilinesPython.cmake)
 if(OMNILINES_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
@@ -63,8 +66,6 @@ endif()
 if(OMNILINES_FUZZ)
   add_subdirectory(fuzz)
 endif()
-# The Python module `omnilines` (python/, doc/python.md): OMNILINES_PYTHON=AUTO|ON|OFF.
-include(cmake/OmnilinesPython.cmake)
 if(omnilines_python_build)
   add_subdirectory(python)
 elseif(OMNILINES_BUILD_TESTS)

@@ -45,6 +45,12 @@ set_tests_properties(soak_detection_2000_frames PROPERTIES LABELS soak TIMEOUT 1
 # built through find_package(omnilines) and through pkg-config, and run; samples/ built unchanged.
 set(package_test_args -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DCXX=${CMAKE_CXX_COMPILER} -DVERSION=${PROJECT_VERSION})
+if(omnilines_python_build)
+  # The installed Python module must import from the prefix (its RUNPATH, or the static library
+  # linked in).
+  list(APPEND package_test_args -DPYTHON=${Python3_EXECUTABLE}
+       -DPYTHON_DIR=${OMNILINES_PYTHON_INSTALL_DIR})
+endif()
 if(NOT OMNILINES_SANITIZE)
   if(BUILD_SHARED_LIBS)
     set(package_kind shared)

@@ -131,5 +131,16 @@ endif()
 # 4. A moved prefix still works: the tool's RUNPATH is relative to it.
 file(RENAME ${prefix} ${moved})
 run_checked("omnicalib --version from the moved prefix" ${moved}/bin/omnicalib --version)
+# 5. The Python module (when the build has it): imported from the moved prefix, off the build
+# tree (its RUNPATH is relative to it too, or the static library is linked in).
+if(DEFINED PYTHON AND DEFINED PYTHON_DIR)
+  file(GLOB python_module ${moved}/${PYTHON_DIR}/omnilines*.so)
+  if(NOT python_module)
+    message(FATAL_ERROR "the installed package lacks the Python module in ${prefix}/${PYTHON_DIR}")
+  endif()
+  run_checked("importing the installed Python module from the moved prefix"
+              ${CMAKE_COMMAND} -E env PYTHONPATH=${moved}/${PYTHON_DIR} ${PYTHON} -c
+              "import omnilines; assert omnilines.__file__.startswith('${moved}'); print(omnilines.CameraModel('equiangular', 448, (512, 384)).pixel_to_ray([[700.0, 300.0]]))")
+endif()
 message(STATUS "installed ${LIBRARY_KIND} package OK: omnicalib runs from the prefix and after "
         "moving it; the consumer builds and runs through find_package and pkg-config")
