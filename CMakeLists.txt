@@ -43,6 +43,9 @@ if(OMNILINES_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps/omnicalib)
 endif()
+# The Python module `omnilines` (python/, doc/python.md): OMNILINES_PYTHON=AUTO|ON|OFF; decided
+# here, before test/ (whose package tests import the installed module), added below.
+include(cmake/OmnilinesPython.cmake)
 if(OMNILINES_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
@@ -62,6 +65,15 @@ if(OMNILINES_BUILD_TESTS)
 endif()
 if(OMNILINES_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(omnilines_python_build)
+  add_subdirectory(python)
+elseif(OMNILINES_BUILD_TESTS)
+  # Shown as skipped, with the reason, rather than silently missing from the suite.
+  add_test(NAME python_skipped
+           COMMAND ${CMAKE_COMMAND} -E echo "Python tests skipped: ${omnilines_python_why}")
+  set_tests_properties(python_skipped PROPERTIES LABELS python SKIP_REGULAR_EXPRESSION
+                       "Python tests skipped")
 endif()
 
 add_subdirectory(doc)
