@@ -14,23 +14,20 @@ void detectWithChoices(const LineImageDetector::Params& params, const cv::Mat& i
                        DetectionResult& result, DetectionChoices& choices) {
     const cv::Ptr<LineImageDetector> detector = LineImageDetector::create(params);
     choices = DetectionChoices();
+    // One description of the camera: the model (any, under --model auto), the point when
+    // --principal-point gives it (otherwise estimated), the hyper focal of --hyper-focal.
+    CameraDescription camera(model == kAutoModel ? MODEL_EQUIANGULAR : model, params.hyperFocal);
+    if (givenPoint) {
+        camera.principalPoint = *givenPoint;
+        camera.principalPointKnown = true;
+    }
     if (model == kAutoModel) {
-        ModelSelectionParams sp;
-        sp.estimatePrincipalPoint = givenPoint == nullptr;
-        if (givenPoint) sp.principalPoint = *givenPoint;
-        selectCameraModel(detector, image, sp, result, choices.selection, choices.principalPoint,
-                          mask);
+        selectCameraModel(detector, image, camera, ModelSelectionParams(), result,
+                          choices.selection, choices.principalPoint, mask);
         choices.modelSelected = true;
         return;
     }
-    if (givenPoint) {
-        detector->detect(image, model, *givenPoint, result, mask);
-        choices.principalPoint.principalPoint = *givenPoint;
-        choices.principalPoint.start = *givenPoint;
-        choices.principalPoint.status = PRINCIPAL_POINT_GIVEN;
-        return;
-    }
-    estimatePrincipalPoint(detector, image, model, result, choices.principalPoint, mask);
+    estimatePrincipalPoint(detector, image, camera, result, choices.principalPoint, mask);
 }
 
 void writePrincipalPointChoice(cv::FileStorage& fs, const PrincipalPointEstimate& p) {

@@ -90,6 +90,8 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
 
     void detect(InputArray image, int model, Point2d pp, DetectionResult& result,
                 InputArray mask) CV_OVERRIDE;
+    void detect(InputArray image, const CameraDescription& camera, DetectionResult& result,
+                InputArray mask) CV_OVERRIDE;
 
     void findValidArea(InputArray image, Point2d pp, ValidArea& area, OutputArray valid,
                        InputArray mask) CV_OVERRIDE;
@@ -183,7 +185,8 @@ void LineImageDetectorImpl::checkInputs(InputArray image, int model, Point2d pp,
                  "LineImageDetector::detect: the perspective model has no r_vl to estimate");
     if (model == MODEL_HYPER && !(params_.hyperFocal > 0))
         CV_Error(Error::StsBadArg,
-                 "LineImageDetector::detect: the hyper model needs Params::hyperFocal > 0");
+                 "LineImageDetector::detect: the hyper model needs a hyper focal > 0 "
+                 "(CameraDescription::hyperFocal or Params::hyperFocal)");
     checkImage("detect", image, pp, mask);
 }
 
@@ -288,6 +291,25 @@ void dropShortLines(const EdgeChains& chains, const ModelEval& m, Point2d pp,
         ++kept;
     }
     lines.resize(kept);
+}
+
+void LineImageDetectorImpl::detect(InputArray image, const CameraDescription& camera,
+                                   DetectionResult& result, InputArray mask) {
+    camera.validate();
+    if (!camera.hasPrincipalPoint())
+        CV_Error(Error::StsBadArg,
+                 "LineImageDetector::detect: the camera description has no principal point "
+                 "(estimatePrincipalPoint() estimates it)");
+    // The description's hyper focal for this call only; Params keep theirs.
+    const double kept = params_.hyperFocal;
+    if (camera.hyperFocal > 0) params_.hyperFocal = camera.hyperFocal;
+    try {
+        detect(image, camera.model, camera.principalPoint, result, mask);
+    } catch (...) {
+        params_.hyperFocal = kept;
+        throw;
+    }
+    params_.hyperFocal = kept;
 }
 
 void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, DetectionResult& result,

@@ -106,9 +106,10 @@ std::vector<double> scoreAll(const std::vector<DetectionResult>& dets, double ta
     point, a few pixels off, then beat the right model at that point (stereographic found 50 %
     of the time instead of 80 %, doc/principal-point-and-model.md). */
 void estimateForBest(LineImageDetector& detector, const Mat& image, const Mat& mask,
-                     const std::vector<int>& models, const ModelSelectionParams& params,
-                     std::vector<DetectionResult>& dets, std::vector<PrincipalPointEstimate>& ests,
-                     std::vector<bool>& estimated, std::vector<double>& scores) {
+                     const std::vector<int>& models, const CameraDescription& camera,
+                     const ModelSelectionParams& params, std::vector<DetectionResult>& dets,
+                     std::vector<PrincipalPointEstimate>& ests, std::vector<bool>& estimated,
+                     std::vector<double>& scores) {
     const Ptr<LineImageDetector> ptr(&detector, [](LineImageDetector*) {});
     const int kEstimated = 2;
     for (int k = 0; k < kEstimated; ++k) {
@@ -117,7 +118,9 @@ void estimateForBest(LineImageDetector& detector, const Mat& image, const Mat& m
             if (!estimated[i] && dets[i].found() && (best < 0 || scores[i] < scores[best]))
                 best = static_cast<int>(i);
         if (best < 0) break;
-        estimatePrincipalPoint(ptr, image, models[best], dets[best], ests[best], mask,
+        CameraDescription c = camera;
+        c.model = models[best];
+        estimatePrincipalPoint(ptr, image, c, dets[best], ests[best], mask,
                                params.principalPointParams);
         estimated[best] = true;
         if (k == 0)
@@ -137,10 +140,24 @@ void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageI
                        const ModelSelectionParams& params, DetectionResult& result,
                        ModelSelection& selection, PrincipalPointEstimate& estimate,
                        InputArray maskIn) {
+    CameraDescription camera;
+    if (!params.estimatePrincipalPoint) camera.principalPoint = params.principalPoint;
+    camera.principalPointKnown = !params.estimatePrincipalPoint;
+    selectCameraModel(detector, imageIn, camera, params, result, selection, estimate, maskIn);
+}
+
+void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageIn,
+                       const CameraDescription& camera, const ModelSelectionParams& params,
+                       DetectionResult& result, ModelSelection& selection,
+                       PrincipalPointEstimate& estimate, InputArray maskIn) {
     if (detector.empty()) CV_Error(Error::StsBadArg, "selectCameraModel: no detector");
+    CameraDescription checked = camera;  // its model is not used
+    checked.model = MODEL_EQUIANGULAR;
+    checked.validate();
     const Mat image = imageIn.getMat(), mask = maskIn.getMat();
     if (image.empty()) CV_Error(Error::StsBadArg, "selectCameraModel: empty image");
-    const bool hyperKnown = detector->getParams().hyperFocal > 0;
+    const bool hyperKnown = camera.hyperFocal > 0 || detector->getParams().hyperFocal > 0;
+    const bool estimating = !camera.principalPointKnown;
     std::vector<int> wanted = params.candidates;
     if (wanted.empty()) {
         // Every model with an r_vl (and hyper when its focal is known), in id order; the family
@@ -159,7 +176,8 @@ void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageI
                        m));
         if (cameraModelNeedsHyperFocal(m) && !hyperKnown)
             CV_Error(Error::StsBadArg,
-                     "selectCameraModel: the hyper candidate needs Params::hyperFocal > 0");
+                     "selectCameraModel: the hyper candidate needs a hyper focal > 0 "
+                     "(CameraDescription::hyperFocal or Params::hyperFocal)");
         const std::string f = cameraModelFamily(m);
         if (std::find(families.begin(), families.end(), f) != families.end()) continue;
         models.push_back(m);
@@ -170,23 +188,27 @@ void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray imageI
     std::vector<DetectionResult> dets(models.size());
     std::vector<PrincipalPointEstimate> ests(models.size());
     std::vector<bool> estimated(models.size(), false);
-    // Every candidate is detected at one point: the given one, or the start of the estimate
-    // (the outer border's centre, else the image centre). With the edges cached by the
-    // detector these detections cost little next to an estimate.
+    // Every candidate is detected at one point: the known one, or the start of the estimate
+    // (the caller's start, else the outer border's centre, else the image centre). With the
+    // edges cached by the detector these detections cost little next to an estimate.
     PrincipalPointEstimate start;
-    const Point2d at = params.estimatePrincipalPoint
-                           ? principalPointStart(*detector, image, mask, start)
-                           : params.principalPoint;
+    Point2d at = camera.principalPoint;
+    if (estimating && !camera.hasPrincipalPoint())
+        at = principalPointStart(*detector, image, mask, start);
     for (size_t i = 0; i < models.size(); ++i) {
-        detector->detect(image, models[i], at, dets[i], mask);
+        CameraDescription c = camera;
+        c.model = models[i];
+        c.principalPoint = at;
+        detector->detect(image, c, dets[i], mask);
         ests[i] = start;
         ests[i].principalPoint = at;
         ests[i].start = at;
         ests[i].status = PRINCIPAL_POINT_GIVEN;
     }
     std::vector<double> scores = scoreAll(dets, params.tauPx);
-    if (params.estimatePrincipalPoint)
-        estimateForBest(*detector, image, mask, models, params, dets, ests, estimated, scores);
+    if (estimating)
+        estimateForBest(*detector, image, mask, models, camera, params, dets, ests, estimated,
+                        scores);
     selection = ModelSelection();
     std::vector<size_t> order;
     for (size_t i = 0; i < models.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <opencv2/omnilines/principal_point.hpp>
 
 #include "detector_internal.hpp"
 #include "multi_image_refinement.hpp"
@@ -267,6 +268,46 @@ void calibrateFromImages(InputArrayOfArrays images, int model, Point2d principal
     }
     calibration = out;
     if (detections) *detections = second;
+}
+
+}  // namespace omnilines
+}  // namespace cv
+
+namespace cv {
+namespace omnilines {
+
+void calibrateFromImages(InputArrayOfArrays images, const CameraDescription& camera,
+                         const LineImageDetector::Params& detectorParams,
+                         MultiImageCalibration& calibration,
+                         const MultiImageCalibrationParams& params,
+                         std::vector<DetectionResult>* detections, InputArray mask,
+                         const std::function<void(int, int)>& progress) {
+    camera.validate();
+    LineImageDetector::Params dp = detectorParams;
+    if (camera.hyperFocal > 0) dp.hyperFocal = camera.hyperFocal;
+    MultiImageCalibrationParams mp = params;
+    mp.refinePrincipalPoint = !camera.principalPointKnown;
+    Point2d start = camera.principalPoint;
+    if (!camera.hasPrincipalPoint()) {
+        // The start: the estimate in the first image where line-images are found (the image
+        // centre when there is none: the calibration then finds nothing either).
+        std::vector<Mat> mats;
+        images.getMatVector(mats);
+        if (mats.empty()) CV_Error(Error::StsBadArg, "calibrateFromImages: no image given");
+        start = Point2d((mats[0].cols - 1) / 2.0, (mats[0].rows - 1) / 2.0);
+        const Ptr<LineImageDetector> detector = LineImageDetector::create(dp);
+        for (const Mat& m : mats) {
+            DetectionResult r;
+            PrincipalPointEstimate e;
+            estimatePrincipalPoint(detector, m, camera, r, e, mask);
+            if (r.found()) {
+                start = e.principalPoint;
+                break;
+            }
+        }
+    }
+    calibrateFromImages(images, camera.model, start, dp, calibration, mp, detections, mask,
+                        progress);
 }
 
 }  // namespace omnilines

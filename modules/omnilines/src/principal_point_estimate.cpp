@@ -114,13 +114,14 @@ double worstStandardDeviation(const Matx22d& C) {
     with the inliers found there (one joint robust fit); the rounds stop when the refinement
     moves the point by less than p.convergencePx, and the detection of that round is the
     result, so the reported point is the one the line-images were detected at. */
-void iterate(LineImageDetector& detector, const Mat& image, int model, const Mat& mask,
-             const PrincipalPointParams& p, Run& run) {
+void iterate(LineImageDetector& detector, const Mat& image, CameraDescription camera,
+             const Mat& mask, const PrincipalPointParams& p, Run& run) {
     const Size size = image.size();
     const double radius = p.searchFraction * std::min(size.width, size.height);
     Point2d pp = run.start;
     run.reached = pp;
-    detector.detect(image, model, pp, run.result, mask);
+    camera.principalPoint = pp;
+    detector.detect(image, camera, run.result, mask);
     const DetectionResult first = run.result;
     for (run.rounds = 1; run.rounds <= p.rounds; ++run.rounds) {
         if (!run.result.found()) {
@@ -161,7 +162,8 @@ void iterate(LineImageDetector& detector, const Mat& image, int model, const Mat
             break;
         }
         pp = next;
-        detector.detect(image, model, pp, run.result, mask);
+        camera.principalPoint = pp;
+        detector.detect(image, camera, run.result, mask);
     }
     if (run.rounds > p.rounds) run.rounds = p.rounds;
     // With the border's centre fused the point is fixed by both; alone, the line-images must
@@ -250,6 +252,16 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
                             DetectionResult& result, PrincipalPointEstimate& estimate,
                             InputArray maskIn, const PrincipalPointParams& p) {
     if (detector.empty()) CV_Error(Error::StsBadArg, "estimatePrincipalPoint: no detector");
+    estimatePrincipalPoint(detector, imageIn, CameraDescription(model), result, estimate, maskIn,
+                           p);
+}
+
+void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray imageIn,
+                            const CameraDescription& camera, DetectionResult& result,
+                            PrincipalPointEstimate& estimate, InputArray maskIn,
+                            const PrincipalPointParams& p) {
+    if (detector.empty()) CV_Error(Error::StsBadArg, "estimatePrincipalPoint: no detector");
+    camera.validate();
     if (p.rounds < 1 || !(p.stepPx > 0) || !(p.searchFraction > 0) ||
         !(p.maxStandardDeviationPx > 0) || p.maxLines < 1 || !(p.convergencePx > 0) ||
         !(p.borderCentreFraction >= 0) || !(p.modelMismatchFraction >= 0) ||
@@ -262,10 +274,25 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
     const Mat image = imageIn.getMat(), mask = maskIn.getMat();
     if (image.empty()) CV_Error(Error::StsBadArg, "estimatePrincipalPoint: empty image");
     estimate = PrincipalPointEstimate();
+    if (camera.principalPointKnown) {
+        detector->detect(image, camera, result, mask);
+        estimate.principalPoint = estimate.start = estimate.refinedPoint = camera.principalPoint;
+        estimate.status = PRINCIPAL_POINT_GIVEN;
+        return;
+    }
     const Point2d centre((image.cols - 1) / 2.0, (image.rows - 1) / 2.0);
     const Point2d circle = detection::principalPointStart(*detector, image, mask, estimate);
+    const bool borderStart = estimate.startName == "valid_area_circle";
     std::vector<Run> runs;
-    if (p.startFromValidArea && estimate.startName == "valid_area_circle") {
+    if (camera.hasPrincipalPoint()) {
+        // The caller's start; the border's centre, when there is one, is still the prior.
+        Run r;
+        r.start = camera.principalPoint;
+        r.name = "given_start";
+        r.usePrior = borderStart && p.borderCentreFraction > 0;
+        r.prior = circle;
+        runs.push_back(r);
+    } else if (p.startFromValidArea && borderStart) {
         Run r;
         r.start = circle;
         r.name = "valid_area_circle";
@@ -283,7 +310,7 @@ void estimatePrincipalPoint(const Ptr<LineImageDetector>& detector, InputArray i
         r.name = "image_centre";
         runs.push_back(r);
     }
-    for (Run& r : runs) iterate(*detector, image, model, mask, p, r);
+    for (Run& r : runs) iterate(*detector, image, camera, mask, p, r);
     std::vector<DetectionResult> dets;
     for (const Run& r : runs) dets.push_back(r.result);
     const std::vector<double> scores = scoreDetections(dets);

@@ -20,6 +20,7 @@ calibrates the camera from them, from a single image and without a calibration t
 - Synthetic data with ground truth: cv::omnilines::simulateLineImages, rendered corridors.
 */
 
+#include <opencv2/omnilines/camera_description.hpp>
 #include <opencv2/omnilines/camera_model.hpp>
 #include <opencv2/omnilines/catparb_fitter.hpp>
 #include <opencv2/omnilines/conic.hpp>

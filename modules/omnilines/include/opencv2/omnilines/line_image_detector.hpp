@@ -4,6 +4,7 @@
 #define OPENCV_OMNILINES_LINE_IMAGE_DETECTOR_HPP
 
 #include <opencv2/core.hpp>
+#include <opencv2/omnilines/camera_description.hpp>
 #include <opencv2/omnilines/camera_model.hpp>
 #include <opencv2/omnilines/minimal_solvers.hpp>
 #include <vector>
@@ -238,6 +239,14 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
            a positive Params::hyperFocal.
     */
     CV_WRAP virtual void detect(InputArray image, int model, Point2d principalPoint,
+                                CV_OUT DetectionResult& result, InputArray mask = noArray()) = 0;
+
+    /** @brief detect() for the camera @p camera: its model, its principal point (known or the
+    start of an estimate: detect() uses it as it is, estimatePrincipalPoint() estimates it) and
+    its hyper focal (CameraDescription::hyperFocal; when 0, Params::hyperFocal).
+    @throws cv::Exception (StsBadArg) for an invalid description (CameraDescription::validate()),
+           no principal point set, or as detect(). */
+    CV_WRAP virtual void detect(InputArray image, const CameraDescription& camera,
                                 CV_OUT DetectionResult& result, InputArray mask = noArray()) = 0;
 
     /** @brief The valid area of @p image as detect() finds it at @p principalPoint, without

@@ -93,6 +93,19 @@ CV_EXPORTS_W void selectCameraModel(const Ptr<LineImageDetector>& detector, Inpu
                                     CV_OUT PrincipalPointEstimate& estimate,
                                     InputArray mask = noArray());
 
+/** @brief selectCameraModel() for the camera @p camera: its principal point (known, a start for
+the estimate, or nothing: ModelSelectionParams::estimatePrincipalPoint and principalPoint are
+then not used) and its hyper focal (the hyper candidate needs it, or Params::hyperFocal).
+camera.model is not used: the model is what this chooses.
+@throws cv::Exception as selectCameraModel() and for an invalid description. */
+CV_EXPORTS_W void selectCameraModel(const Ptr<LineImageDetector>& detector, InputArray image,
+                                    const CameraDescription& camera,
+                                    const ModelSelectionParams& params,
+                                    CV_OUT DetectionResult& result,
+                                    CV_OUT ModelSelection& selection,
+                                    CV_OUT PrincipalPointEstimate& estimate,
+                                    InputArray mask = noArray());
+
 //! @}
 
 }  // namespace omnilines

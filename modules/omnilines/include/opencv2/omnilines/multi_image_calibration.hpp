@@ -126,6 +126,18 @@ CV_EXPORTS void calibrateFromImages(
     std::vector<DetectionResult>* detections = nullptr, InputArray mask = noArray(),
     const std::function<void(int, int)>& progress = nullptr);
 
+/** @brief calibrateFromImages() for the camera @p camera: a known principal point is kept fixed
+(MultiImageCalibrationParams::refinePrincipalPoint is not used); otherwise it is refined jointly,
+from the description's start or, without one, from estimatePrincipalPoint() in the first image
+where line-images are found. The hyper focal is the description's (or detectorParams').
+@throws cv::Exception as calibrateFromImages() and for an invalid description. */
+CV_EXPORTS void calibrateFromImages(
+    InputArrayOfArrays images, const CameraDescription& camera,
+    const LineImageDetector::Params& detectorParams, CV_OUT MultiImageCalibration& calibration,
+    const MultiImageCalibrationParams& params = MultiImageCalibrationParams(),
+    std::vector<DetectionResult>* detections = nullptr, InputArray mask = noArray(),
+    const std::function<void(int, int)>& progress = nullptr);
+
 //! @}
 
 }  // namespace omnilines

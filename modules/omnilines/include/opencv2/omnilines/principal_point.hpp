@@ -66,7 +66,7 @@ struct CV_EXPORTS_W_SIMPLE PrincipalPointEstimate {
         ill-conditioned (for diagnostics; equal to principalPoint when estimated). */
     CV_PROP_RW Point2d refinedPoint;
     CV_PROP_RW Point2d start;          //!< the start the result came from
-    CV_PROP_RW std::string startName;  //!< "valid_area_circle" or "image_centre"
+    CV_PROP_RW std::string startName;  //!< "valid_area_circle", "image_centre", "given_start"
     //! True when a circle fitted the valid-area border; its centre and radius (pixels).
     CV_PROP_RW bool validAreaCircleFound = false;
     CV_PROP_RW Point2d validAreaCentre;
@@ -121,6 +121,16 @@ PRINCIPAL_POINT_ILL_CONDITIONED and the detection at the start is returned.
 @param params the settings. */
 CV_EXPORTS_W void estimatePrincipalPoint(
     const Ptr<LineImageDetector>& detector, InputArray image, int model,
+    CV_OUT DetectionResult& result, CV_OUT PrincipalPointEstimate& estimate,
+    InputArray mask = noArray(), const PrincipalPointParams& params = PrincipalPointParams());
+
+/** @brief estimatePrincipalPoint() for the camera @p camera: its model and hyper focal; a known
+principal point is not estimated (the detection there, status given); a start
+(CameraDescription::principalPoint set but not known) replaces the border's or image centre as
+the start, with the border's centre still fused as a prior when there is a border.
+@throws cv::Exception (StsBadArg) for an invalid description or as estimatePrincipalPoint(). */
+CV_EXPORTS_W void estimatePrincipalPoint(
+    const Ptr<LineImageDetector>& detector, InputArray image, const CameraDescription& camera,
     CV_OUT DetectionResult& result, CV_OUT PrincipalPointEstimate& estimate,
     InputArray mask = noArray(), const PrincipalPointParams& params = PrincipalPointParams());
 
