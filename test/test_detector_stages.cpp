@@ -7,7 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detector_internal.hpp"
-#include "detector_refinement.hpp"
+#include "line_image_geometry.hpp"
+#include "robust_statistics.hpp"
 #include "test_support.hpp"
 
 using namespace cv::omnilines;
@@ -72,11 +73,11 @@ TEST_CASE("kappa selection keeps the largest kappa up to the fraction", "[detect
 }
 
 TEST_CASE("weighted median", "[detector]") {
-    CHECK(weightedMedian({3, 1, 2}, {1, 1, 1}) == 2);
-    CHECK(weightedMedian({1, 2, 3, 4}, {1, 1, 1, 1}) == 2);  // lower median
-    CHECK(weightedMedian({1, 2, 3}, {0, 0, 5}) == 3);
-    CHECK(weightedMedian({10, 20, 30}, {1, 1, 3}) == 30);  // 5/2 is only reached at 30
-    CHECK(weightedMedian({10, 20, 30}, {0, 0, 0}) == 20);  // no weight: plain median
+    CHECK(robust::weightedMedian({3, 1, 2}, {1, 1, 1}) == 2);
+    CHECK(robust::weightedMedian({1, 2, 3, 4}, {1, 1, 1, 1}) == 2);  // lower median
+    CHECK(robust::weightedMedian({1, 2, 3}, {0, 0, 5}) == 3);
+    CHECK(robust::weightedMedian({10, 20, 30}, {1, 1, 3}) == 30);  // 5/2 is only reached at 30
+    CHECK(robust::weightedMedian({10, 20, 30}, {0, 0, 0}) == 20);  // no weight: plain median
 }
 
 TEST_CASE("kappa is size times the azimuth covered about the principal point", "[detector]") {

@@ -15,7 +15,7 @@
 #include <random>
 
 #include "camera_models.hpp"
-#include "detector_internal.hpp"
+#include "line_image_geometry.hpp"
 
 using namespace cv::omnilines;
 using models::ModelParams;

@@ -9,7 +9,7 @@
 #include <set>
 #include <utility>
 
-#include "detector_internal.hpp"
+#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "camera_models.hpp"
+#include "line_image_geometry.hpp"
 #include "opencv2/omnilines/line_image_detector.hpp"
 
 namespace cv {
@@ -79,105 +80,10 @@ double chainKappa(const EdgeChains& chains, int c, Point2d principalPoint);
 //! The same kappa for the points @p idx (global indices, in chain order).
 double pointsKappa(const EdgeChains& chains, const std::vector<int>& idx, Point2d principalPoint);
 
-/** @brief The weighted median: the smallest value whose cumulative weight (values sorted)
-    reaches half the total. Weights must be >= 0 and not all 0; equal weights give the lower
-    median. */
-double weightedMedian(const std::vector<double>& values, const std::vector<double>& weights);
-//! The median of a non-empty set (the mean of the middle two for an even count).
-double median(std::vector<double> values);
-
 /** @brief The chains with the largest kappa whose kappa sum first reaches @p fraction of the
     total (at least one when any chain has kappa > 0), sorted by decreasing kappa.
     Ties are broken by chain index so the selection is deterministic. */
 std::vector<int> selectChainsByKappa(const std::vector<double>& kappa, double fraction);
-
-//! Elevations (angle from the axis) beyond this are never fitted (ModelEval::maxFitRadius()).
-const double kMaxFitElevation = 140 * models::kPi / 180;
-
-//! A camera described by its model functions, for fast evaluation at many r_vl.
-struct ModelEval {
-    const models::ModelOps* ops = nullptr;
-    int type = 0;
-    double hyperFocal = 0;
-    int sign = 1;  //!< mirror sign s
-
-    ModelEval() {}
-    ModelEval(int modelType, double f);
-    models::ModelParams params(double R) const { return models::ModelParams{R, hyperFocal}; }
-    //! The largest radius inside the domain for r_vl = R (infinity where unbounded).
-    double maxRadius(double R) const;
-    /** The largest radius a fit may use at r_vl = R: the image of kMaxFitElevation, or 10 deg
-        inside the domain's elevation limit. Beyond it the projection squeezes so many directions
-        into the image (near the antipode of equiangular and equisolid, near 90 deg of
-        orthographic) that near-radial planes fit any curve there, and a fit that may move its
-        points there by lowering r_vl always does. Linear in R except for hyper. */
-    double maxFitRadius(double R) const;
-    /** alpha(r) and k = alpha'(r) / r (alpha''(0) at r = 0) at r_vl = R in one evaluation:
-        the model functions of camera_models.hpp share their sines and roots here. */
-    void alphaSlope(double r, double R, double& alpha, double& k) const;
-    //! alpha(r), alpha'(r) and alpha''(r) at r_vl = R in one evaluation.
-    void alphaDerivatives(double r, double R, double& alpha, double& d1, double& d2) const;
-};
-
-/** Per-point data of one line-image evaluation at a fixed r_vl: the ray (x, s y, -alpha) and
-    k = alpha'(r) / r, so that d = n . ray and grad d = (n_x - n_z k x, s n_y - n_z k y)
-    [BC eq 10, 21-22]. valid is false outside the model's domain. */
-struct PointRays {
-    std::vector<double> ax, ay, az, k;
-    std::vector<unsigned char> valid;
-};
-
-//! Fills @p rays for the points @p idx of (x, y) centred coordinates at r_vl = R.
-void computeRays(const ModelEval& model, double R, const float* x, const float* y,
-                 const std::vector<int>& idx, Point2d principalPoint, PointRays& rays);
-
-/** First-order geometric distance |d| / |grad d| of point i of @p rays to the line-image n.
-    In ray coordinates (a_x, a_y) = (x, s y) the gradient norm needs no mirror sign:
-    |grad d|^2 = (n_x - n_z k a_x)^2 + (n_y - n_z k a_y)^2. */
-inline double approximateDistance(const PointRays& rays, size_t i, const Vec3d& n) {
-    const double d = n[0] * rays.ax[i] + n[1] * rays.ay[i] + n[2] * rays.az[i];
-    const double gx = n[0] - n[2] * rays.k[i] * rays.ax[i];
-    const double gy = n[1] - n[2] * rays.k[i] * rays.ay[i];
-    const double g = std::sqrt(gx * gx + gy * gy);
-    return g > 0 ? std::abs(d) / g : std::abs(d) * 1e12;
-}
-
-/** @brief The angle (degrees) covered on the great circle of the plane @p n by the valid rays:
-    360 minus the largest angular gap between them, so the points may come in any order. */
-double extentDegrees(const PointRays& rays, const Vec3d& n);
-
-/** @brief The sorted angles (radians) of the valid rays on the great circle of the plane @p n,
-    in a fixed basis of that plane; at most about @p maxRays of them, evenly subsampled. */
-void greatCircleAngles(const PointRays& rays, const Vec3d& n, std::vector<double>& angles,
-                       size_t maxRays = static_cast<size_t>(-1));
-
-/** @brief The arc the valid rays cover on the great circle of @p n: the complement of the largest
-    gap between their angles (greatCircleAngles()), from @p start over @p width radians. */
-void coveredArc(const PointRays& rays, const Vec3d& n, double& start, double& width);
-
-//! Share of the valid points of @p rays within @p threshold (first-order distance) of n.
-double fitShare(const PointRays& rays, const Vec3d& n, double threshold);
-
-/** @brief How systematically the points of @p rays (in chain order) miss the line-image n.
-    The signed first-order distances e_i along the chain are fitted by a cubic in the normalised
-    position t in [-1, 1]: @p amplitude is the RMS of that cubic (pixels), the shape a curve
-    leaves when it is not the line-image (a cable, the outline of a lamp); @p noise is the
-    RMS of the rest (pixels), the edge noise. Both 0 with fewer than 8 valid points. */
-void residualStructure(const PointRays& rays, const Vec3d& n, double& amplitude, double& noise);
-
-/** @brief The normal minimising sum (d_i / |grad d_i|)^2 over the valid points of @p rays at a
-    fixed r_vl [BC eq 11], solved as a weighted eigenproblem and re-weighted @p iterations times
-    starting from @p normal (from unit weights when @p normal is zero). n_z >= 0 on return.
-    Returns false (normal untouched) with fewer than two valid points or a degenerate set. */
-bool fitNormal(const PointRays& rays, int iterations, Vec3d& normal);
-
-/** @brief r_vl fitted to one line-image's points alone: Brent's search of log R in [lo, hi]
-    minimising the smallest eigenvalue of the weighted scatter of the rays (the residual of the
-    best plane at that R), over at most @p maxPoints evenly spread points. Weights come from
-    @p normal. Returns the best R and updates the normal. */
-double fitLineRvl(const ModelEval& model, const float* x, const float* y,
-                  const std::vector<int>& idx, Point2d principalPoint, double lo, double hi,
-                  Vec3d& normal, int maxPoints = 256);
 
 //! What became of a line-image candidate.
 enum CandidateVerdict {

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "detector_internal.hpp"
+#include "robust_statistics.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -54,32 +55,12 @@ bool isConcentricCircle(const EdgeChains& chains, int c, Point2d pp, double tole
                         double minAngleRad) {
     const int b = chains.begin[c], e = chains.begin[c + 1];
     if (e - b < 3 || azimuthRange(chains, c, pp) <= minAngleRad) return false;
-    // Algebraic circle fit (Kasa): x^2 + y^2 + D x + E y + F = 0 in coordinates about pp.
-    Matx33d A = Matx33d::zeros();
-    Vec3d rhs(0, 0, 0);
-    for (int i = b; i < e; ++i) {
-        const double x = chains.x[i] - pp.x, y = chains.y[i] - pp.y;
-        const Vec3d row(x, y, 1);
-        const double q = -(x * x + y * y);
-        for (int r = 0; r < 3; ++r) {
-            rhs[r] += row[r] * q;
-            for (int k = 0; k < 3; ++k) A(r, k) += row[r] * row[k];
-        }
-    }
-    Vec3d sol;
-    if (!solve(A, rhs, sol, DECOMP_CHOLESKY)) return false;
-    const double cx = -sol[0] / 2, cy = -sol[1] / 2;
-    const double rr = cx * cx + cy * cy - sol[2];
-    if (!(rr > 0)) return false;
-    const double radius = std::sqrt(rr);
-    double sq = 0;
-    for (int i = b; i < e; ++i) {
-        const double d = std::hypot(chains.x[i] - pp.x - cx, chains.y[i] - pp.y - cy) - radius;
-        sq += d * d;
-    }
-    const double rms = std::sqrt(sq / (e - b));
     // A circle about pp (up to a small principal-point error) that the chain follows closely.
-    return rms < 1.0 && std::hypot(cx, cy) < std::max(tolerancePx, 0.03 * radius);
+    robust::CircleFit circle;
+    if (!robust::fitCircleKasa(chains.x.data() + b, chains.y.data() + b, e - b, pp, circle))
+        return false;
+    return circle.rms < 1.0 && std::hypot(circle.centre.x, circle.centre.y) <
+                                   std::max(tolerancePx, 0.03 * circle.radius);
 }
 
 std::vector<int> selectChainsByKappa(const std::vector<double>& kappa, double fraction) {
@@ -99,31 +80,6 @@ std::vector<int> selectChainsByKappa(const std::vector<double>& kappa, double fr
         if (acc >= fraction * total) break;
     }
     return chosen;
-}
-
-double median(std::vector<double> v) {
-    CV_Assert(!v.empty());
-    const size_t h = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + h, v.end());
-    if (v.size() % 2) return v[h];
-    return 0.5 * (v[h] + *std::max_element(v.begin(), v.begin() + h));
-}
-
-double weightedMedian(const std::vector<double>& values, const std::vector<double>& weights) {
-    CV_Assert(!values.empty() && values.size() == weights.size());
-    std::vector<int> order(values.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](int a, int b) { return values[a] != values[b] ? values[a] < values[b] : a < b; });
-    double total = 0;
-    for (double w : weights) total += std::max(0.0, w);
-    if (!(total > 0)) return values[order[(order.size() - 1) / 2]];
-    double acc = 0;
-    for (int i : order) {
-        acc += std::max(0.0, weights[i]);
-        if (acc >= 0.5 * total) return values[i];
-    }
-    return values[order.back()];
 }
 
 }  // namespace detection

@@ -11,37 +11,11 @@
 #include <opencv2/omnilines/principal_point.hpp>
 
 #include "bounded_lbfgs.hpp"
-#include "detector_refinement.hpp"
-#include "principal_point_internal.hpp"
+#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {
 namespace detection {
-
-double residualWithPointGradient(const ModelEval& m, double cx, double cy, double R, const Vec3d& n,
-                                 Vec3d* dn, double* dR, Vec2d* dc) {
-    const double e = residualAndGradient(m, cx, cy, R, n, dn, dR);
-    if (!dc) return e;
-    const double r = std::sqrt(cx * cx + cy * cy);
-    double alpha, d1, d2;
-    m.alphaDerivatives(r, R, alpha, d1, d2);
-    const double k = r > 1e-9 ? d1 / r : d2;
-    // kr = k'(r) / r = (alpha'' - k) / r^2, so that dk/dcx = kr cx and dk/dcy = kr cy; it is
-    // bounded at r = 0 (alpha is even) and its contribution vanishes with r there.
-    const double kr = r > 1e-3 ? (d2 - k) / (r * r) : 0.0;
-    const double s = m.sign;
-    const double ax = cx, ay = s * cy;
-    const double gx = n[0] - n[2] * k * ax, gy = n[1] - n[2] * k * ay;
-    const double g = std::sqrt(gx * gx + gy * gy);
-    // d = n_x cx + n_y s cy - n_z alpha(r): dd/dcx = n_x - n_z k cx = gx, dd/dcy = s gy.
-    const double ddx = gx, ddy = s * gy;
-    // gx = n_x - n_z k cx, gy = n_y - n_z k s cy.
-    const double dgxdx = -n[2] * (kr * cx * ax + k), dgxdy = -n[2] * kr * cy * ax;
-    const double dgydx = -n[2] * kr * cx * ay, dgydy = -n[2] * (kr * cy * ay + k * s);
-    const double dgx = (gx * dgxdx + gy * dgydx) / g, dgy = (gx * dgxdy + gy * dgydy) / g;
-    *dc = Vec2d(ddx / g - e * dgx / g, ddy / g - e * dgy / g);
-    return e;
-}
 
 namespace {
 

@@ -146,11 +146,7 @@ void chainRays(const ModelEval& m, double R, const EdgeChains& chains, int c, Po
 //! Copies the chain rays of the points @p idx (global indices, chain starts at @p b).
 void gatherRays(const PointRays& from, int b, const std::vector<int>& idx, PointRays& to) {
     const size_t n = idx.size();
-    to.ax.resize(n);
-    to.ay.resize(n);
-    to.az.resize(n);
-    to.k.resize(n);
-    to.valid.resize(n);
+    to.resize(n);
     for (size_t i = 0; i < n; ++i) {
         const int j = idx[i] - b;
         to.ax[i] = from.ax[j];
@@ -558,6 +554,17 @@ void ransacCalibrated(const EdgeChains& chains, const std::vector<int>& chainIds
     parallel_for_(Range(0, static_cast<int>(chainIds.size())),
                   CalibratedBody(chains, chainIds, model, R, principalPoint, params, perChain));
     flatten(perChain, out);
+}
+
+uint64_t chainSeed(int seed, int index) {
+    // splitmix64 of the pair: nearby seeds and indices give unrelated streams.
+    uint64_t z =
+        (static_cast<uint64_t>(static_cast<uint32_t>(seed)) << 32) ^ static_cast<uint32_t>(index);
+    z += 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return z ? z : 1;
 }
 
 }  // namespace detection

@@ -3,51 +3,16 @@
 // NLopt L-BFGS over R = R0 exp(u) and two local coordinates per normal, minimising a Cauchy
 // loss of the first-order geometric distance e = d / |grad d| [BC eq 10, 21-22], with the
 // analytic gradient (derivation: doc/detector.md, pinned by a finite-difference test).
-#include "detector_refinement.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 #include "bounded_lbfgs.hpp"
 #include "detector_internal.hpp"
+#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {
 namespace detection {
-
-void alphaAndRDerivatives(const ModelEval& m, double r, double R, AlphaTerms& t) {
-    models::AlphaJet j;
-    m.ops->jet(r, m.params(R), j);
-    t.alpha = j.alpha;
-    t.k = r > 1e-9 ? j.d1 / r : j.d2;  // alpha'(r) / r -> alpha''(0)
-    j.k = t.k;
-    m.ops->rvlDerivatives(r, m.params(R), j, &t.dAlphaDR, &t.dkDR);
-}
-
-double residualAndGradient(const ModelEval& m, double cx, double cy, double R, const Vec3d& n,
-                           Vec3d* dn, double* dR) {
-    const double r = std::sqrt(cx * cx + cy * cy);
-    AlphaTerms t;
-    alphaAndRDerivatives(m, r, R, t);
-    const double ax = cx, ay = m.sign * cy, az = -t.alpha;
-    const double d = n[0] * ax + n[1] * ay + n[2] * az;
-    const double gx = n[0] - n[2] * t.k * ax, gy = n[1] - n[2] * t.k * ay;
-    const double g = std::sqrt(gx * gx + gy * gy);
-    const double e = d / g;
-    if (dn) {
-        // de/dn = a / g - d / g^2 dg/dn, dg/dn = (gx, gy, -k (gx ax + gy ay)) / g
-        const double s = gx * ax + gy * ay;
-        *dn = Vec3d(ax / g - e * gx / (g * g), ay / g - e * gy / (g * g),
-                    az / g + e * t.k * s / (g * g));
-    }
-    if (dR) {
-        // dd/dR = -n_z dalpha/dR; dg/dR = -n_z dk/dR (gx ax + gy ay) / g
-        const double dd = -n[2] * t.dAlphaDR;
-        const double dg = -n[2] * t.dkDR * (gx * ax + gy * ay) / g;
-        *dR = dd / g - e * dg / g;
-    }
-    return e;
-}
 
 namespace {
 
@@ -111,13 +76,6 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
 }
 
 }  // namespace
-
-void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2) {
-    Vec3d a = std::abs(n[2]) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(1, 0, 0);
-    e1 = a.cross(n);
-    e1 /= norm(e1);
-    e2 = n.cross(e1);
-}
 
 double refineJointly(const ModelEval& model, double R0, double rvlLo, double rvlHi,
                      const EdgeChains& chains, std::vector<ChainLine>& lines, Point2d pp,

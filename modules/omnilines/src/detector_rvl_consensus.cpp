@@ -7,7 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "detector_refinement.hpp"
+#include "line_image_geometry.hpp"
+#include "robust_statistics.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -93,7 +94,7 @@ RvlConsensus combineRvlVotes(const std::vector<RvlVote>& votes, double rejectZ) 
         // No vote with a usable precision: the plain median.
         std::vector<double> values;
         for (const RvlVote& vote : votes) values.push_back(vote.rvl);
-        out.rvl = median(values);
+        out.rvl = robust::median(values);
         out.sigma = std::numeric_limits<double>::infinity();
         return out;
     }

@@ -11,6 +11,7 @@
 #include <opencv2/omnilines/model_selection.hpp>
 
 #include "detector_internal.hpp"
+#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {

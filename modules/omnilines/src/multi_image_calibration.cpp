@@ -9,8 +9,9 @@
 #include <cstdio>
 #include <map>
 
-#include "detector_internal.hpp"
+#include "line_image_geometry.hpp"
 #include "multi_image_refinement.hpp"
+#include "robust_statistics.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -41,7 +42,7 @@ CameraModel MultiImageCalibration::camera() const {
 
 namespace {
 
-using detection::median;
+using robust::median;
 
 std::string format(const char* fmt, double a, double b, double c) {
     char buf[160];
@@ -133,9 +134,7 @@ void calibrateFromDetections(const std::vector<DetectionResult>& detections,
         std::vector<double> rvls;
         for (size_t i : candidates) rvls.push_back(detections[i].rvl);
         const double med = median(rvls);
-        std::vector<double> dev;
-        for (double r : rvls) dev.push_back(std::abs(r - med));
-        const double sigma = 1.4826 * median(dev);
+        const double sigma = robust::kMadToSigma * robust::medianAbsoluteDeviation(rvls, med);
         const double gate = std::max(params.rejectSigmas * sigma, params.rejectRelative * med);
         for (size_t i : candidates) {
             const double r = detections[i].rvl;
@@ -164,9 +163,9 @@ void calibrateFromDetections(const std::vector<DetectionResult>& detections,
     c.rvlMedian = median(usedRvl);
     c.principalPoint = Point2d(median(ppx), median(ppy));
     if (used.size() > 1) {
-        std::vector<double> dev;
-        for (double r : usedRvl) dev.push_back(std::abs(r - c.rvlMedian));
-        c.rvlSigmaSpread = 1.4826 * median(dev) / std::sqrt(static_cast<double>(used.size()));
+        c.rvlSigmaSpread = robust::kMadToSigma *
+                           robust::medianAbsoluteDeviation(usedRvl, c.rvlMedian) /
+                           std::sqrt(static_cast<double>(used.size()));
     }
 
     multi::JointProblem problem;

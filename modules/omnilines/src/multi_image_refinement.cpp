@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "bounded_lbfgs.hpp"
-#include "detector_refinement.hpp"
+#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {

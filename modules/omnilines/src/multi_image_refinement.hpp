@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "detector_internal.hpp"
+#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {

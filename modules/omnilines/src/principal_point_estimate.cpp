@@ -10,6 +10,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines/principal_point.hpp>
 
+#include "robust_statistics.hpp"
+
 namespace cv {
 namespace omnilines {
 
@@ -27,25 +29,6 @@ std::string principalPointStatusName(int status) {
 }
 
 namespace {
-
-//! Kasa circle fit: least squares of x^2 + y^2 + D x + E y + F = 0.
-bool kasaFit(const std::vector<Point2d>& pts, Point2d& c, double& r) {
-    if (pts.size() < 3) return false;
-    Mat A(static_cast<int>(pts.size()), 3, CV_64F), b(static_cast<int>(pts.size()), 1, CV_64F);
-    for (size_t i = 0; i < pts.size(); ++i) {
-        A.at<double>(static_cast<int>(i), 0) = pts[i].x;
-        A.at<double>(static_cast<int>(i), 1) = pts[i].y;
-        A.at<double>(static_cast<int>(i), 2) = 1;
-        b.at<double>(static_cast<int>(i)) = -(pts[i].x * pts[i].x + pts[i].y * pts[i].y);
-    }
-    Mat s;
-    if (!solve(A, b, s, DECOMP_SVD)) return false;
-    c = Point2d(-s.at<double>(0) / 2, -s.at<double>(1) / 2);
-    const double r2 = c.dot(c) - s.at<double>(2);
-    if (!(r2 > 0)) return false;
-    r = std::sqrt(r2);
-    return std::isfinite(r);
-}
 
 //! 360 deg minus the largest gap between the azimuths of @p pts about @p c, degrees.
 double coveredDegrees(const std::vector<Point2d>& pts, Point2d c) {
@@ -194,17 +177,22 @@ bool fitValidAreaCircle(InputArray maskIn, Point2d& centre, double& radius) {
             q.y < mask.rows - kFrameBand)
             pts.emplace_back(q.x, q.y);
     if (pts.size() < 50) return false;
-    Point2d c;
-    double r;
-    if (!kasaFit(pts, c, r)) return false;
+    // Kasa's fit about the points' centroid (well conditioned for a rim far from the origin).
+    Point2d origin(0, 0);
+    for (const Point2d& q : pts) origin += q;
+    origin *= 1.0 / pts.size();
+    robust::CircleFit circle;
+    if (!robust::fitCircleKasa(pts, origin, circle)) return false;
+    Point2d c = origin + circle.centre;
+    double r = circle.radius;
     // One pass without the points off the circle (a notch, a strut of the mirror mount).
     std::vector<Point2d> kept;
     for (const Point2d& q : pts)
         if (std::abs(norm(q - c) - r) < 3) kept.push_back(q);
-    if (kept.size() < 50 || !kasaFit(kept, c, r)) return false;
-    double sq = 0;
-    for (const Point2d& q : kept) sq += (norm(q - c) - r) * (norm(q - c) - r);
-    if (std::sqrt(sq / kept.size()) > 2 || kept.size() < 0.8 * pts.size()) return false;
+    if (kept.size() < 50 || !robust::fitCircleKasa(kept, origin, circle)) return false;
+    c = origin + circle.centre;
+    r = circle.radius;
+    if (circle.rms > 2 || kept.size() < 0.8 * pts.size()) return false;
     if (coveredDegrees(kept, c) < 60) return false;
     centre = c;
     radius = r;

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// Fitting one line-image to its points, shared by the RANSAC, refinement and re-extraction
-// stages of LineImageDetector: rays at a given r_vl [BC eq 10], the normal of the plane through
-// them [BC eq 11] with first-order geometric weights, and r_vl fitted to a single line-image.
+// The line-image geometry kernel (line_image_geometry.hpp): rays at a given r_vl [BC eq 10],
+// the canonical distance and its derivatives [BC eq 21-22], the normal of the plane through the
+// rays [BC eq 11] with first-order geometric weights, and r_vl fitted to a single line-image.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
-#include "detector_internal.hpp"
+#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -49,11 +49,7 @@ void ModelEval::alphaDerivatives(double r, double R, double& alpha, double& d1, 
 void computeRays(const ModelEval& model, double R, const float* x, const float* y,
                  const std::vector<int>& idx, Point2d pp, PointRays& rays) {
     const size_t n = idx.size();
-    rays.ax.resize(n);
-    rays.ay.resize(n);
-    rays.az.resize(n);
-    rays.k.resize(n);
-    rays.valid.resize(n);
+    rays.resize(n);
     const double rMax = model.maxRadius(R);
     // Radii first (into az), then alpha and k of all of them in one call of the model's batch.
     for (size_t i = 0; i < n; ++i) {
@@ -325,15 +321,70 @@ void residualStructure(const PointRays& rays, const Vec3d& n, double& amplitude,
     noise = std::sqrt(rest / m);
 }
 
-uint64_t chainSeed(int seed, int index) {
-    // splitmix64 of the pair: nearby seeds and indices give unrelated streams.
-    uint64_t z =
-        (static_cast<uint64_t>(static_cast<uint32_t>(seed)) << 32) ^ static_cast<uint32_t>(index);
-    z += 0x9E3779B97F4A7C15ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return z ? z : 1;
+void alphaAndRDerivatives(const ModelEval& m, double r, double R, AlphaTerms& t) {
+    models::AlphaJet j;
+    m.ops->jet(r, m.params(R), j);
+    t.alpha = j.alpha;
+    t.k = r > 1e-9 ? j.d1 / r : j.d2;  // alpha'(r) / r -> alpha''(0)
+    j.k = t.k;
+    m.ops->rvlDerivatives(r, m.params(R), j, &t.dAlphaDR, &t.dkDR);
+}
+
+double residualAndGradient(const ModelEval& m, double cx, double cy, double R, const Vec3d& n,
+                           Vec3d* dn, double* dR) {
+    const double r = std::sqrt(cx * cx + cy * cy);
+    AlphaTerms t;
+    alphaAndRDerivatives(m, r, R, t);
+    const double ax = cx, ay = m.sign * cy, az = -t.alpha;
+    const double d = n[0] * ax + n[1] * ay + n[2] * az;
+    const double gx = n[0] - n[2] * t.k * ax, gy = n[1] - n[2] * t.k * ay;
+    const double g = std::sqrt(gx * gx + gy * gy);
+    const double e = d / g;
+    if (dn) {
+        // de/dn = a / g - d / g^2 dg/dn, dg/dn = (gx, gy, -k (gx ax + gy ay)) / g
+        const double s = gx * ax + gy * ay;
+        *dn = Vec3d(ax / g - e * gx / (g * g), ay / g - e * gy / (g * g),
+                    az / g + e * t.k * s / (g * g));
+    }
+    if (dR) {
+        // dd/dR = -n_z dalpha/dR; dg/dR = -n_z dk/dR (gx ax + gy ay) / g
+        const double dd = -n[2] * t.dAlphaDR;
+        const double dg = -n[2] * t.dkDR * (gx * ax + gy * ay) / g;
+        *dR = dd / g - e * dg / g;
+    }
+    return e;
+}
+
+double residualWithPointGradient(const ModelEval& m, double cx, double cy, double R, const Vec3d& n,
+                                 Vec3d* dn, double* dR, Vec2d* dc) {
+    const double e = residualAndGradient(m, cx, cy, R, n, dn, dR);
+    if (!dc) return e;
+    const double r = std::sqrt(cx * cx + cy * cy);
+    double alpha, d1, d2;
+    m.alphaDerivatives(r, R, alpha, d1, d2);
+    const double k = r > 1e-9 ? d1 / r : d2;
+    // kr = k'(r) / r = (alpha'' - k) / r^2, so that dk/dcx = kr cx and dk/dcy = kr cy; it is
+    // bounded at r = 0 (alpha is even) and its contribution vanishes with r there.
+    const double kr = r > 1e-3 ? (d2 - k) / (r * r) : 0.0;
+    const double s = m.sign;
+    const double ax = cx, ay = s * cy;
+    const double gx = n[0] - n[2] * k * ax, gy = n[1] - n[2] * k * ay;
+    const double g = std::sqrt(gx * gx + gy * gy);
+    // d = n_x cx + n_y s cy - n_z alpha(r): dd/dcx = n_x - n_z k cx = gx, dd/dcy = s gy.
+    const double ddx = gx, ddy = s * gy;
+    // gx = n_x - n_z k cx, gy = n_y - n_z k s cy.
+    const double dgxdx = -n[2] * (kr * cx * ax + k), dgxdy = -n[2] * kr * cy * ax;
+    const double dgydx = -n[2] * kr * cx * ay, dgydy = -n[2] * (kr * cy * ay + k * s);
+    const double dgx = (gx * dgxdx + gy * dgydx) / g, dgy = (gx * dgxdy + gy * dgydy) / g;
+    *dc = Vec2d(ddx / g - e * dgx / g, ddy / g - e * dgy / g);
+    return e;
+}
+
+void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2) {
+    Vec3d a = std::abs(n[2]) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(1, 0, 0);
+    e1 = a.cross(n);
+    e1 /= norm(e1);
+    e2 = n.cross(e1);
 }
 
 }  // namespace detection
