@@ -11,6 +11,12 @@ foreach(src ${omnilines_bench_sources})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/modules/omnilines/src
                              ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+# bench_line_rvl_search times the detector's one-dimensional search against NLopt's.
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(bench_line_rvl_search PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(bench_line_rvl_search PRIVATE NLopt::nlopt)
+endif()
 # The real-image benchmark runs the omnicalib binary through the test suite's process runner and
 # shares its set table, YAML reading and statistics with the test test_real_calibrated.cpp.
 target_sources(exp_real_images PRIVATE ${PROJECT_SOURCE_DIR}/test/cli_runner.cpp

@@ -378,6 +378,21 @@ inline double experimentHyperFocal(double rvl) {
     return rvl;
 }
 
+//! Image @p i of a set of @p model: alternately corridor and vertical views, perturbed by 8 deg
+//! and 0.4 m, seeded by (model, i); 105 deg at most from the axis (orthographic: its limit).
+inline SyntheticImage perturbedCorridorImage(const CameraModel& camera, cv::Size size, int model,
+                                             int i) {
+    const Scene scene = Scene::corridor();
+    const uint64 seed = 7919ull * static_cast<uint64>(model) + static_cast<uint64>(i) + 1;
+    const int view = i % 2 ? VIEW_VERTICAL : VIEW_CORRIDOR;
+    const CameraPose pose = presetPose(scene, view).perturbed(scene, 8.0, 0.4, seed);
+    RenderParams rp;
+    rp.maxElevationDegrees = model == MODEL_ORTHOGRAPHIC ? 0 : 105;
+    rp.noiseSeed = seed;
+    rp.adaptive = true;
+    return renderSyntheticImage(camera, size, scene, pose, rp);
+}
+
 }  // namespace detect_exp
 
 #endif

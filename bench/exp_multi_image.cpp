@@ -32,19 +32,6 @@ double sampleStd(const std::vector<double>& v) {
     return n > 1 ? std::sqrt(s / (n - 1)) : std::nan("");
 }
 
-//! Image @p i of the set: alternately corridor and vertical views, perturbed by 8 deg / 0.4 m.
-SyntheticImage renderImage(const CameraModel& camera, cv::Size size, int model, int i) {
-    const Scene scene = Scene::corridor();
-    const uint64 seed = 7919ull * static_cast<uint64>(model) + static_cast<uint64>(i) + 1;
-    const int view = i % 2 ? VIEW_VERTICAL : VIEW_CORRIDOR;
-    const CameraPose pose = presetPose(scene, view).perturbed(scene, 8.0, 0.4, seed);
-    RenderParams rp;
-    rp.maxElevationDegrees = model == MODEL_ORTHOGRAPHIC ? 0 : 105;
-    rp.noiseSeed = seed;
-    rp.adaptive = true;
-    return renderSyntheticImage(camera, size, scene, pose, rp);
-}
-
 //! 1.4826 times the median absolute deviation from the median (robust to a failed image).
 double robustStd(const std::vector<double>& v) {
     const double m = median(v);
@@ -107,7 +94,8 @@ int main(int argc, char** argv) {
         const double hf = model == MODEL_HYPER ? experimentHyperFocal(rvl) : 0;
         const CameraModel camera(model, rvl, truePP, hf);
         std::vector<cv::Mat> images;
-        for (int i = 0; i < n; ++i) images.push_back(renderImage(camera, size, model, i).image);
+        for (int i = 0; i < n; ++i)
+            images.push_back(perturbedCorridorImage(camera, size, model, i).image);
         LineImageDetector::Params dp;
         dp.hyperFocal = hf;
         cv::Ptr<LineImageDetector> det = LineImageDetector::create(dp);

@@ -2,11 +2,11 @@
 // The line-image geometry kernel (line_image_geometry.hpp): rays at a given r_vl [BC eq 10],
 // the canonical distance and its derivatives [BC eq 21-22], the normal of the plane through the
 // rays [BC eq 11] with first-order geometric weights, and r_vl fitted to a single line-image.
+#include "line_image_geometry.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-
-#include "line_image_geometry.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -134,70 +134,9 @@ bool fitNormal(const PointRays& rays, int iterations, Vec3d& normal) {
     return true;
 }
 
-/** Brent's minimisation of f on [a, b] (golden sections with parabolic steps), to a relative
-    tolerance @p tol on x. Non-finite values are treated as +infinity. */
-template <class F>
-static double brentMinimum(F&& f, double a, double b, double tol) {
-    const double golden = 0.3819660112501051;
-    double x = a + golden * (b - a), w = x, v = x;
-    double fx = f(x), fw = fx, fv = fx;
-    double d = 0, e = 0;
-    for (int iter = 0; iter < 40; ++iter) {
-        const double xm = 0.5 * (a + b);
-        const double tol1 = tol * std::abs(x) + 1e-12, tol2 = 2 * tol1;
-        if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
-        bool parabolic = false;
-        if (std::abs(e) > tol1) {
-            const double r = (x - w) * (fx - fv);
-            double q = (x - v) * (fx - fw);
-            double p = (x - v) * q - (x - w) * r;
-            q = 2 * (q - r);
-            if (q > 0) p = -p;
-            q = std::abs(q);
-            const double eOld = e;
-            e = d;
-            if (std::isfinite(p) && std::isfinite(q) && q > 0 &&
-                std::abs(p) < std::abs(0.5 * q * eOld) && p > q * (a - x) && p < q * (b - x)) {
-                d = p / q;
-                const double u = x + d;
-                if (u - a < tol2 || b - u < tol2) d = xm > x ? tol1 : -tol1;
-                parabolic = true;
-            }
-        }
-        if (!parabolic) {
-            e = x >= xm ? a - x : b - x;
-            d = golden * e;
-        }
-        const double u = std::abs(d) >= tol1 ? x + d : x + (d > 0 ? tol1 : -tol1);
-        double fu = f(u);
-        if (!std::isfinite(fu)) fu = std::numeric_limits<double>::infinity();
-        if (fu <= fx) {
-            (u >= x ? a : b) = x;
-            v = w;
-            fv = fw;
-            w = x;
-            fw = fx;
-            x = u;
-            fx = fu;
-        } else {
-            (u < x ? a : b) = u;
-            if (fu <= fw || w == x) {
-                v = w;
-                fv = fw;
-                w = u;
-                fw = fu;
-            } else if (fu <= fv || v == x || v == w) {
-                v = u;
-                fv = fu;
-            }
-        }
-    }
-    return x;
-}
-
 double fitLineRvl(const ModelEval& model, const float* x, const float* y,
                   const std::vector<int>& idx, Point2d pp, double lo, double hi, Vec3d& normal,
-                  int maxPoints) {
+                  int maxPoints, const ScalarMinimiser* minimiser) {
     // At most maxPoints evenly spread points: enough for one r_vl.
     std::vector<int> sub;
     const size_t stride = std::max<size_t>(1, idx.size() / std::max(3, maxPoints));
@@ -222,14 +161,28 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
         Vec3d v;
         return smallestEigen(M, v);
     };
+    // Why Brent's search and not NLopt's (already a dependency): measured by
+    // `build/bench/bench_line_rvl_search --images 4` on the 684 line-images of 24 rendered
+    // corridor images (every model), each refitted as detector_impl.cpp refits a line's own r_vl.
+    // NLopt's bounded local optimisers find the same r_vl to a median 2e-6 (relative) and fit as
+    // many lines better as worse (BOBYQA: 99 better, 101 worse by more than 1e-6 in RMS), but
+    // need more cost evaluations (each one a computeRays() and a scatter of up to 256 points) and
+    // now and then stop in another minimum: BOBYQA 26.6 evaluations and 146 us a call, largest
+    // r_vl difference 0.28 %; COBYLA 47.5 and 239 us, 17 %; Sbplx 66.6 and 315 us, 22 %; against
+    // Brent's 18.2 evaluations and 97 us. This search runs several times per line-image in every
+    // detection (RANSAC, joining, the curved-contour test, the per-line r_vl): 1.5x slower and
+    // moved results for no gain in accuracy keep it.
+    auto search = [&](double a, double b, double tol) {
+        return minimiser ? (*minimiser)(cost, a, b, tol) : brentMinimum(cost, a, b, tol);
+    };
     // The weights of the scatter come from the normal: a second search with the normal of the
     // first one's minimum, in a narrower interval, removes the bias of a poor starting normal.
-    double R = std::exp(brentMinimum(cost, std::log(lo), std::log(hi), 1e-4));
+    double R = std::exp(search(std::log(lo), std::log(hi), 1e-4));
     computeRays(model, R, x, y, sub, pp, rays);
     if (!fitNormal(rays, 2, n)) return R;
     const double lo2 = std::max(lo, R / 1.02), hi2 = std::min(hi, R * 1.02);
     if (hi2 > lo2) {
-        R = std::exp(brentMinimum(cost, std::log(lo2), std::log(hi2), 1e-6));
+        R = std::exp(search(std::log(lo2), std::log(hi2), 1e-6));
         computeRays(model, R, x, y, sub, pp, rays);
         fitNormal(rays, 2, n);
     }

@@ -22,6 +22,8 @@
 #define OMNILINES_SRC_LINE_IMAGE_GEOMETRY_HPP
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -138,13 +140,80 @@ void residualStructure(const PointRays& rays, const Vec3d& n, double& amplitude,
     Returns false (normal untouched) with fewer than two valid points or a degenerate set. */
 bool fitNormal(const PointRays& rays, int iterations, Vec3d& normal);
 
+/** Brent's minimisation of f on [a, b] (golden sections with parabolic steps), to a relative
+    tolerance @p tol on x. Non-finite values are treated as +infinity. */
+template <class F>
+double brentMinimum(F&& f, double a, double b, double tol) {
+    const double golden = 0.3819660112501051;
+    double x = a + golden * (b - a), w = x, v = x;
+    double fx = f(x), fw = fx, fv = fx;
+    double d = 0, e = 0;
+    for (int iter = 0; iter < 40; ++iter) {
+        const double xm = 0.5 * (a + b);
+        const double tol1 = tol * std::abs(x) + 1e-12, tol2 = 2 * tol1;
+        if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+        bool parabolic = false;
+        if (std::abs(e) > tol1) {
+            const double r = (x - w) * (fx - fv);
+            double q = (x - v) * (fx - fw);
+            double p = (x - v) * q - (x - w) * r;
+            q = 2 * (q - r);
+            if (q > 0) p = -p;
+            q = std::abs(q);
+            const double eOld = e;
+            e = d;
+            if (std::isfinite(p) && std::isfinite(q) && q > 0 &&
+                std::abs(p) < std::abs(0.5 * q * eOld) && p > q * (a - x) && p < q * (b - x)) {
+                d = p / q;
+                const double u = x + d;
+                if (u - a < tol2 || b - u < tol2) d = xm > x ? tol1 : -tol1;
+                parabolic = true;
+            }
+        }
+        if (!parabolic) {
+            e = x >= xm ? a - x : b - x;
+            d = golden * e;
+        }
+        const double u = std::abs(d) >= tol1 ? x + d : x + (d > 0 ? tol1 : -tol1);
+        double fu = f(u);
+        if (!std::isfinite(fu)) fu = std::numeric_limits<double>::infinity();
+        if (fu <= fx) {
+            (u >= x ? a : b) = x;
+            v = w;
+            fv = fw;
+            w = x;
+            fw = fx;
+            x = u;
+            fx = fu;
+        } else {
+            (u < x ? a : b) = u;
+            if (fu <= fw || w == x) {
+                v = w;
+                fv = fw;
+                w = u;
+                fw = fu;
+            } else if (fu <= fv || v == x || v == w) {
+                v = u;
+                fv = fu;
+            }
+        }
+    }
+    return x;
+}
+
+/** A one-dimensional minimiser: the x in [a, b] minimising f, to the relative tolerance tol on x
+    (for bench/bench_line_rvl_search.cpp, which times fitLineRvl() with NLopt's). */
+using ScalarMinimiser =
+    std::function<double(const std::function<double(double)>& f, double a, double b, double tol)>;
+
 /** @brief r_vl fitted to one line-image's points alone: Brent's search of log R in [lo, hi]
     minimising the smallest eigenvalue of the weighted scatter of the rays (the residual of the
     best plane at that R), over at most @p maxPoints evenly spread points. Weights come from
-    @p normal. Returns the best R and updates the normal. */
+    @p normal. Returns the best R and updates the normal. @p minimiser replaces Brent's search
+    (nullptr: Brent's, the detector's). */
 double fitLineRvl(const ModelEval& model, const float* x, const float* y,
                   const std::vector<int>& idx, Point2d principalPoint, double lo, double hi,
-                  Vec3d& normal, int maxPoints = 256);
+                  Vec3d& normal, int maxPoints = 256, const ScalarMinimiser* minimiser = nullptr);
 
 //! An orthonormal basis (e1, e2) of the plane orthogonal to the unit vector @p n: the local
 //! coordinates of a normal in the refinements.
