@@ -36,6 +36,23 @@ inline FILE* openCsv(const std::string& dir, const std::string& name, const char
     return f;
 }
 
+//! @p n points on the arc [t0, t0 + amp] of the ellipse @p box with Gaussian noise @p sigma (px),
+//! the point sets of [BA Fig 2].
+inline std::vector<cv::Point2d> ellipseArc(const cv::RotatedRect& box, double t0, double amp, int n,
+                                           double sigma, cv::RNG& rng) {
+    const double A = box.size.width / 2.0, B = box.size.height / 2.0;
+    const double th = box.angle * CV_PI / 180, c = std::cos(th), s = std::sin(th);
+    std::vector<cv::Point2d> out;
+    for (int i = 0; i < n; ++i) {
+        // A closed ellipse is sampled without repeating its first point.
+        const double t = t0 + amp * i / (amp >= 2 * CV_PI - 1e-9 ? n : n - 1);
+        const double x = A * std::cos(t), y = B * std::sin(t);
+        out.emplace_back(box.center.x + c * x - s * y + rng.gaussian(sigma),
+                         box.center.y + s * x + c * y + rng.gaussian(sigma));
+    }
+    return out;
+}
+
 inline double median(std::vector<double> v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
     const size_t m = v.size() / 2;

@@ -8,21 +8,6 @@
 using namespace cv;
 using namespace cv::omnilines;
 
-static std::vector<Point2d> arc(const RotatedRect& box, double t0, double amp, int n, double sigma,
-                                RNG& rng) {
-    const double A = box.size.width / 2.0, B = box.size.height / 2.0;
-    const double th = box.angle * CV_PI / 180, c = std::cos(th), s = std::sin(th);
-    std::vector<Point2d> out;
-    for (int i = 0; i < n; ++i) {
-        // A closed ellipse is sampled without repeating its first point.
-        const double t = t0 + amp * i / (amp >= 2 * CV_PI - 1e-9 ? n : n - 1);
-        const double x = A * std::cos(t), y = B * std::sin(t);
-        out.emplace_back(box.center.x + c * x - s * y + rng.gaussian(sigma),
-                         box.center.y + s * x + c * y + rng.gaussian(sigma));
-    }
-    return out;
-}
-
 int main(int argc, char** argv) {
     const std::string dir = exp_ba::outputDir(argc, argv);
     const int R = exp_ba::runs(argc, argv);
@@ -37,7 +22,7 @@ int main(int argc, char** argv) {
         int failures[5] = {0, 0, 0, 0, 0};
         for (int run = 0; run < R; ++run) {
             const double t0 = rng.uniform(0.0, 2 * CV_PI);
-            const std::vector<Point2d> pts = arc(box, t0, amp, 100, sigma, rng);
+            const std::vector<Point2d> pts = exp_ba::ellipseArc(box, t0, amp, 100, sigma, rng);
             for (int m : methods) {
                 Conic c;
                 const int s = fitConic(pts, m, c);

@@ -21,6 +21,11 @@ struct Problem {
     std::function<bool(const Eigen::VectorXd& x, Eigen::MatrixXd* J)> jacobian;
     //! x (+) delta; empty for x + delta.
     std::function<Eigen::VectorXd(const Eigen::VectorXd& x, const Eigen::VectorXd& delta)> plus;
+    /** d delta' / d delta at delta: the local coordinates at plus(x, delta) of a step in delta,
+        so that jacobian() at plus(x, delta) times it is d r(plus(x, delta)) / d delta. Only
+        BACKEND_EIGEN uses it (in a chart at the start); empty: forward differences there. */
+    std::function<Eigen::MatrixXd(const Eigen::VectorXd& x, const Eigen::VectorXd& delta)>
+        plusJacobian;
 };
 
 struct Options {
@@ -39,6 +44,13 @@ struct Result {
 };
 
 Result minimize(const Problem& problem, const Eigen::VectorXd& x0, const Options& options);
+
+/** Which implementation minimize() runs: this file's (the library's, always), or Eigen's
+    LevenbergMarquardt (unsupported module, MINPACK's lmder) in the chart x = plus(x0, delta) at
+    the start, for bench/bench_levenberg_marquardt.cpp, which measures the two at their call
+    sites. Process-wide; the library never changes it. */
+enum Backend { BACKEND_OWN = 0, BACKEND_EIGEN = 1 };
+void setBackend(Backend backend);
 
 }  // namespace lm
 }  // namespace omnilines

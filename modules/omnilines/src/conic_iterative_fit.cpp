@@ -83,6 +83,13 @@ int refine(const std::vector<Point2d>& pts, ResidualFn fn, const ConicFitOptions
         return true;
     };
     prob.plus = spherePlus;
+    // x = (w + B(w) d) / |w + B(w) d|: dx/dd = (I - x x^T) B(w) / |w + B(w) d|, whose local
+    // coordinates at x are B(x)^T dx/dd = B(x)^T B(w) / |w + B(w) d|.
+    prob.plusJacobian = [](const Eigen::VectorXd& x0, const Eigen::VectorXd& d) {
+        const Eigen::MatrixXd B = sphereTangentBasis(x0);
+        const Eigen::VectorXd v = x0 + B * d;
+        return Eigen::MatrixXd(sphereTangentBasis(v.normalized()).transpose() * B / v.norm());
+    };
     lm::Options lo;
     lo.maxIterations = options.maxIterations;
     lo.tolerance = options.tolerance;
