@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The unified (Mei) model of cv::omnidir for a CameraModel: exact for the sphere models,
 // fitted (xi, gamma, k1, k2) for the other fisheyes.
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <nlopt.hpp>
 
 #include "camera_models.hpp"
 #include "export_fit_internal.hpp"
@@ -15,6 +17,8 @@ namespace omnilines {
 using export_detail::RadialSamples;
 
 namespace {
+
+std::atomic<int> xiSearch{export_detail::MEI_XI_GOLDEN};
 
 constexpr int kFitSamples = 400;
 constexpr int kCheckSamples = 2000;
@@ -101,21 +105,48 @@ MeiFit fitMei(const CameraModel& camera, double phi) {
     // Golden-section search of the least-squares error around the best grid value.
     const double g = 0.5 * (std::sqrt(5.0) - 1);
     double lo = xiLo + std::max(0, best - 1) * step, hi = xiLo + std::min(kXiGrid, best + 1) * step;
-    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    double f1 = leastSquaresAt(s, x1, &c), f2 = leastSquaresAt(s, x2, &c);
-    for (int it = 0; it < 40; ++it) {
-        if (f1 < f2) {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - g * (hi - lo);
-            f1 = leastSquaresAt(s, x1, &c);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + g * (hi - lo);
-            f2 = leastSquaresAt(s, x2, &c);
+    if (xiSearch == export_detail::MEI_XI_NLOPT) {
+        // NLopt's BOBYQA from the best grid value, to the golden section's final bracket.
+        nlopt::opt opt(nlopt::LN_BOBYQA, 1);
+        opt.set_lower_bounds(std::vector<double>{lo});
+        opt.set_upper_bounds(std::vector<double>{hi});
+        opt.set_xtol_abs(std::vector<double>{(hi - lo) * std::pow(g, 40)});
+        opt.set_maxeval(200);
+        struct Data {
+            const RadialSamples* s;
+        } data{&s};
+        opt.set_min_objective(
+            [](unsigned, const double* x, double*, void* d) {
+                Eigen::Vector3d cx;
+                const double e = leastSquaresAt(*static_cast<Data*>(d)->s, x[0], &cx);
+                return std::isfinite(e) ? e : HUGE_VAL;
+            },
+            &data);
+        std::vector<double> x{xiLo + best * step};
+        double fx = 0;
+        try {
+            opt.optimize(x, fx);
+        } catch (const std::exception&) {
+            // x holds the best point found
+        }
+        lo = hi = x[0];
+    } else {
+        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+        double f1 = leastSquaresAt(s, x1, &c), f2 = leastSquaresAt(s, x2, &c);
+        for (int it = 0; it < 40; ++it) {
+            if (f1 < f2) {
+                hi = x2;
+                x2 = x1;
+                f2 = f1;
+                x1 = hi - g * (hi - lo);
+                f1 = leastSquaresAt(s, x1, &c);
+            } else {
+                lo = x1;
+                x1 = x2;
+                f1 = f2;
+                x2 = lo + g * (hi - lo);
+                f2 = leastSquaresAt(s, x2, &c);
+            }
         }
     }
     double xi = 0.5 * (lo + hi);
@@ -193,6 +224,12 @@ MeiModel fitMeiModel(const CameraModel& camera, double maxElevation, double tole
     m.exact = exactMei(camera, &xi, &gamma) && m.droppedSkew == 0;
     return m;
 }
+
+namespace export_detail {
+void setMeiXiSearch(MeiXiSearch search) {
+    xiSearch = search;
+}
+}  // namespace export_detail
 
 }  // namespace omnilines
 }  // namespace cv
