@@ -58,12 +58,6 @@ using ExportProjection = std::function<bool(const Vec3d&, Point2d&)>;
 double measuredImageError(const CameraModel& camera, const Matx22d& pixelTransform, bool yNegated,
                           double maxElevation, const ExportProjection& project, double* rms);
 
-/** The refinement of xi in the Mei fit (export_mei.cpp): the golden-section search (always, in
-    the library) or NLopt's BOBYQA, for bench/bench_mei_xi_search.cpp, which measures the two.
-    Process-wide; the library never changes it. */
-enum MeiXiSearch { MEI_XI_GOLDEN = 0, MEI_XI_NLOPT = 1 };
-void setMeiXiSearch(MeiXiSearch search);
-
 }  // namespace export_detail
 }  // namespace omnilines
 }  // namespace cv

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The unified (Mei) model of cv::omnidir for a CameraModel: exact for the sphere models,
 // fitted (xi, gamma, k1, k2) for the other fisheyes.
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
@@ -17,8 +16,6 @@ namespace omnilines {
 using export_detail::RadialSamples;
 
 namespace {
-
-std::atomic<int> xiSearch{export_detail::MEI_XI_GOLDEN};
 
 constexpr int kFitSamples = 400;
 constexpr int kCheckSamples = 2000;
@@ -83,7 +80,7 @@ double leastSquaresAt(const RadialSamples& s, double xi, Eigen::Vector3d* c) {
     return meiError(s, xi, *c, nullptr);
 }
 
-//! xi by a grid over [xiLo, kXiMax] and golden-section refinement, then minimax coefficients.
+//! xi by a grid over [xiLo, kXiMax] and NLopt's BOBYQA refinement, then minimax coefficients.
 MeiFit fitMei(const CameraModel& camera, double phi) {
     MeiFit fit;
     const RadialSamples s = export_detail::radialSamples(camera, phi, kFitSamples);
@@ -102,54 +99,38 @@ MeiFit fitMei(const CameraModel& camera, double phi) {
         }
     }
     if (best < 0) return fit;
-    // Golden-section search of the least-squares error around the best grid value.
-    const double g = 0.5 * (std::sqrt(5.0) - 1);
-    double lo = xiLo + std::max(0, best - 1) * step, hi = xiLo + std::min(kXiGrid, best + 1) * step;
-    if (xiSearch == export_detail::MEI_XI_NLOPT) {
-        // NLopt's BOBYQA from the best grid value, to the golden section's final bracket.
-        nlopt::opt opt(nlopt::LN_BOBYQA, 1);
-        opt.set_lower_bounds(std::vector<double>{lo});
-        opt.set_upper_bounds(std::vector<double>{hi});
-        opt.set_xtol_abs(std::vector<double>{(hi - lo) * std::pow(g, 40)});
-        opt.set_maxeval(200);
-        struct Data {
-            const RadialSamples* s;
-        } data{&s};
-        opt.set_min_objective(
-            [](unsigned, const double* x, double*, void* d) {
-                Eigen::Vector3d cx;
-                const double e = leastSquaresAt(*static_cast<Data*>(d)->s, x[0], &cx);
-                return std::isfinite(e) ? e : HUGE_VAL;
-            },
-            &data);
-        std::vector<double> x{xiLo + best * step};
-        double fx = 0;
-        try {
-            opt.optimize(x, fx);
-        } catch (const std::exception&) {
-            // x holds the best point found
-        }
-        lo = hi = x[0];
-    } else {
-        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-        double f1 = leastSquaresAt(s, x1, &c), f2 = leastSquaresAt(s, x2, &c);
-        for (int it = 0; it < 40; ++it) {
-            if (f1 < f2) {
-                hi = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = hi - g * (hi - lo);
-                f1 = leastSquaresAt(s, x1, &c);
-            } else {
-                lo = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = lo + g * (hi - lo);
-                f2 = leastSquaresAt(s, x2, &c);
-            }
-        }
+    // The least-squares error refined around the best grid value by NLopt's BOBYQA, to a
+    // bracket of 2 grid steps x 0.618^40 (what a golden-section search of 40 steps, used here
+    // before, reached). Measured against that golden section (bench_mei_xi_search, commit
+    // "Mei export: NLopt's BOBYQA as an alternative refinement of xi"): on 45 equiangular,
+    // equisolid and orthographic cameras xi moved by a median 4e-10 (relative, at most 1.1e-6),
+    // the covered field (0.1 deg) and the largest error (3 digits) of doc/beyond.md did not move,
+    // and the time was the same (67.3 vs 67.7 ms a fit).
+    const double lo = xiLo + std::max(0, best - 1) * step;
+    const double hi = xiLo + std::min(kXiGrid, best + 1) * step;
+    nlopt::opt opt(nlopt::LN_BOBYQA, 1);
+    opt.set_lower_bounds(std::vector<double>{lo});
+    opt.set_upper_bounds(std::vector<double>{hi});
+    opt.set_xtol_abs(std::vector<double>{(hi - lo) * std::pow(0.5 * (std::sqrt(5.0) - 1), 40)});
+    opt.set_maxeval(200);
+    struct Data {
+        const RadialSamples* s;
+    } data{&s};
+    opt.set_min_objective(
+        [](unsigned, const double* x, double*, void* d) {
+            Eigen::Vector3d cx;
+            const double e = leastSquaresAt(*static_cast<Data*>(d)->s, x[0], &cx);
+            return std::isfinite(e) ? e : HUGE_VAL;
+        },
+        &data);
+    std::vector<double> xs{xiLo + best * step};
+    double fx = 0;
+    try {
+        opt.optimize(xs, fx);
+    } catch (const std::exception&) {
+        // roundoff_limited and the like: xs holds the best point found
     }
-    double xi = 0.5 * (lo + hi);
+    double xi = xs[0];
     if (!(leastSquaresAt(s, xi, &c) <= bestErr)) xi = xiLo + best * step;
     Eigen::MatrixXd a;
     Eigen::VectorXd b;
@@ -224,12 +205,6 @@ MeiModel fitMeiModel(const CameraModel& camera, double maxElevation, double tole
     m.exact = exactMei(camera, &xi, &gamma) && m.droppedSkew == 0;
     return m;
 }
-
-namespace export_detail {
-void setMeiXiSearch(MeiXiSearch search) {
-    xiSearch = search;
-}
-}  // namespace export_detail
 
 }  // namespace omnilines
 }  // namespace cv
