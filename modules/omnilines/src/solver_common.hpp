@@ -104,10 +104,28 @@ bool canonicalUnitNormal(double nx, double ny, double nz, Vec3d* normal);
 int pushThreePointCandidate(int model, double rvlScaled, double focalScaled, double scale,
                             const WorkPoint* p, std::vector<LineImageCandidate>* out);
 
+/** The search for a pair of close equiangular roots between two scan samples of one sign
+    (solver_three_points.cpp): the golden section (always, in the library) or NLopt's BOBYQA,
+    for bench/bench_equiangular_pairs.cpp, which measures the two. Process-wide. */
+enum HiddenPairSearch { HIDDEN_PAIR_GOLDEN = 0, HIDDEN_PAIR_NLOPT = 1 };
+void setHiddenPairSearch(HiddenPairSearch search);
+
 /** Brent's method for a root of @p f in [a, b] with f(a) = fa, f(b) = fb of opposite signs:
     inverse quadratic interpolation and secant steps, falling back to bisection whenever they
     leave the bracket or converge slowly. Converges to machine precision (relative to |b - a|
-    and the root). */
+    and the root).
+
+    Why not a dependency's: neither has a bracketed scalar root finder. NLopt only minimises:
+    [BC §4.1]'s own way, BOBYQA on G^2 from [BC eq 14], is solveThreePointsEquiangularNlopt(),
+    kept as the reference. Measured (doc/derivations/equiangular-three-point.md, the test
+    "equiangular: bracketing agrees with the NLopt search from [BC eq 14]", and
+    `build/bench/bench_solvers`, doc/solvers.md "Speed"): it finds the same root as this
+    bracketing on 3600 samples whenever a root exists, but returns at most one where about 5 %
+    of the triples have two admissible roots, allocates 7 times a call and is 3.7 times slower
+    (103 k against 386 k calls/s in doc/solvers.md; 48 k against 208 k in a rerun on a loaded
+    machine), in the RANSAC's inner loop. Eigen's HybridNonLinearSolver
+    (unsupported, MINPACK's hybrd) solves n-dimensional systems from a start point and may leave
+    the bracket; it was not measured here. */
 template <class F>
 double brentRoot(F&& f, double a, double b, double fa, double fb) {
     if (fa == 0) return a;

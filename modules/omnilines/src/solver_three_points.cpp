@@ -2,7 +2,9 @@
 // Location-based three-point solvers of [BC §4.1]: the plumb-line constraint
 // l1 alpha(r1) + l2 alpha(r2) + l3 alpha(r3) = 0 [BC eq 13] solved for r_vl per model
 // [BC Table 3], then the normal from [BC eq 11].
+#include <atomic>
 #include <cmath>
+#include <nlopt.hpp>
 #include <opencv2/omnilines/minimal_solvers.hpp>
 
 #include "solver_common.hpp"
@@ -58,6 +60,38 @@ struct EquiangularFunction {
     }
 };
 
+std::atomic<int> hiddenPairSearch{HIDDEN_PAIR_GOLDEN};
+
+//! NLopt's BOBYQA in place of the golden section: sign * G minimised on [a, b] from @p start,
+//! stopped once it is negative (a hidden pair), to the golden section's resolution.
+void nloptHiddenPair(const EquiangularFunction& g, double sign, double a, double start, double b,
+                     double& xm, double& fm) {
+    struct Data {
+        const EquiangularFunction* g;
+        double sign;
+    } data{&g, sign};
+    nlopt::opt opt(nlopt::LN_BOBYQA, 1);
+    opt.set_lower_bounds(std::vector<double>{a});
+    opt.set_upper_bounds(std::vector<double>{b});
+    opt.set_stopval(0);
+    opt.set_xtol_abs(std::vector<double>{(b - a) * std::pow(0.5 * (std::sqrt(5.0) - 1), 60)});
+    opt.set_maxeval(122);
+    opt.set_min_objective(
+        [](unsigned, const double* x, double*, void* d) {
+            const Data& D = *static_cast<Data*>(d);
+            return D.sign * (*D.g)(x[0]);
+        },
+        &data);
+    std::vector<double> x{start};
+    fm = sign * g(start);
+    try {
+        opt.optimize(x, fm);
+    } catch (const std::exception&) {
+        // x and fm hold the best point found
+    }
+    xm = x[0];
+}
+
 //! Brackets of G(u) roots over [lo, hi]: sign changes of a uniform scan, plus the pairs of
 //! close roots hidden between two samples of equal sign (found by minimising |G| where the
 //! scan dips). Writes at most kMaxBrackets brackets.
@@ -89,27 +123,39 @@ int equiangularBrackets(const EquiangularFunction& g, double lo, double hi, doub
         const double sign = v[k] < 0 ? -1 : 1;
         const double a = sign * v[k - 1], b = sign * v[k], c = sign * v[k + 1];
         if (!(a > 0 && c > 0 && b < a && b < c && b < 0.05 * vmax)) continue;
-        // Golden-section minimisation of sign * G on [u_{k-1}, u_{k+1}].
-        const double phi = 0.5 * (std::sqrt(5.0) - 1);
-        double x0 = u[k - 1], x3 = u[k + 1];
-        double x1 = x3 - phi * (x3 - x0), x2 = x0 + phi * (x3 - x0);
-        double f1 = sign * g(x1), f2 = sign * g(x2);
-        for (int it = 0; it < 60 && f1 > 0 && f2 > 0; ++it) {
-            if (f1 < f2) {
-                x3 = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = x3 - phi * (x3 - x0);
-                f1 = sign * g(x1);
-            } else {
-                x0 = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = x0 + phi * (x3 - x0);
-                f2 = sign * g(x2);
+        // Golden-section minimisation of sign * G on [u_{k-1}, u_{k+1}] until it crosses zero.
+        // Why not NLopt's (already a dependency): measured by
+        // `build/bench/bench_equiangular_pairs --triples 1000000` in this solver, NLopt's BOBYQA
+        // (bounded, from u_k, stopped at zero) finds exactly the same roots on 1e6 random triples
+        // (699207 roots, 44117 triples with two or more) but makes a call 3 % slower (4.50 against
+        // 4.39 us, 4.58 against 4.42 in a second run) and allocates (nlopt::opt) in a solver
+        // that is otherwise allocation-free (doc/solvers.md, allocs/call).
+        double xm, fm;
+        if (hiddenPairSearch == HIDDEN_PAIR_NLOPT) {
+            nloptHiddenPair(g, sign, u[k - 1], u[k], u[k + 1], xm, fm);
+        } else {
+            const double phi = 0.5 * (std::sqrt(5.0) - 1);
+            double x0 = u[k - 1], x3 = u[k + 1];
+            double x1 = x3 - phi * (x3 - x0), x2 = x0 + phi * (x3 - x0);
+            double f1 = sign * g(x1), f2 = sign * g(x2);
+            for (int it = 0; it < 60 && f1 > 0 && f2 > 0; ++it) {
+                if (f1 < f2) {
+                    x3 = x2;
+                    x2 = x1;
+                    f2 = f1;
+                    x1 = x3 - phi * (x3 - x0);
+                    f1 = sign * g(x1);
+                } else {
+                    x0 = x1;
+                    x1 = x2;
+                    f1 = f2;
+                    x2 = x0 + phi * (x3 - x0);
+                    f2 = sign * g(x2);
+                }
             }
+            xm = f1 <= f2 ? x1 : x2;
+            fm = std::min(f1, f2);
         }
-        const double xm = f1 <= f2 ? x1 : x2, fm = std::min(f1, f2);
         if (fm < 0) {  // two roots: [u_{k-1}, xm] and [xm, u_{k+1}]
             add(u[k - 1], xm, v[k - 1], sign * fm);
             add(xm, u[k + 1], sign * fm, v[k + 1]);
@@ -119,6 +165,12 @@ int equiangularBrackets(const EquiangularFunction& g, double lo, double hi, doub
 }
 
 }  // namespace
+
+namespace solvers {
+void setHiddenPairSearch(HiddenPairSearch search) {
+    hiddenPairSearch = search;
+}
+}  // namespace solvers
 
 int solveThreePointsPara(const std::vector<Point2d>& centred,
                          std::vector<LineImageCandidate>* out) {
