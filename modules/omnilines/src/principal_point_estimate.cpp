@@ -177,20 +177,19 @@ bool fitValidAreaCircle(InputArray maskIn, Point2d& centre, double& radius) {
             q.y < mask.rows - kFrameBand)
             pts.emplace_back(q.x, q.y);
     if (pts.size() < 50) return false;
-    // Kasa's fit about the points' centroid (well conditioned for a rim far from the origin).
-    Point2d origin(0, 0);
-    for (const Point2d& q : pts) origin += q;
-    origin *= 1.0 / pts.size();
+    // Kasa's fit by SVD of the design matrix in pixel coordinates.
+    const Point2d origin(0, 0);
     robust::CircleFit circle;
-    if (!robust::fitCircleKasa(pts, origin, circle)) return false;
-    Point2d c = origin + circle.centre;
+    if (!robust::fitCircleKasa(pts, origin, circle, robust::KASA_SVD)) return false;
+    Point2d c = circle.centre;
     double r = circle.radius;
     // One pass without the points off the circle (a notch, a strut of the mirror mount).
     std::vector<Point2d> kept;
     for (const Point2d& q : pts)
         if (std::abs(norm(q - c) - r) < 3) kept.push_back(q);
-    if (kept.size() < 50 || !robust::fitCircleKasa(kept, origin, circle)) return false;
-    c = origin + circle.centre;
+    if (kept.size() < 50 || !robust::fitCircleKasa(kept, origin, circle, robust::KASA_SVD))
+        return false;
+    c = circle.centre;
     r = circle.radius;
     if (circle.rms > 2 || kept.size() < 0.8 * pts.size()) return false;
     if (coveredDegrees(kept, c) < 60) return false;

@@ -44,10 +44,22 @@ double medianAbsoluteDeviation(const std::vector<double>& values, double centre)
 
 namespace {
 
-//! The fit of the @p count points (px(i), py(i)) about @p o.
+//! The coefficients (D, E, F) of the fit of the @p count points (px(i), py(i)) about @p o.
 template <class X, class Y>
-bool kasa(X px, Y py, int count, Point2d o, CircleFit& circle) {
-    if (count < 3) return false;
+bool kasaCoefficients(X px, Y py, int count, Point2d o, KasaSolve how, Vec3d& sol) {
+    if (how == KASA_SVD) {
+        Mat A(count, 3, CV_64F), b(count, 1, CV_64F), s;
+        for (int i = 0; i < count; ++i) {
+            const double x = px(i) - o.x, y = py(i) - o.y;
+            A.at<double>(i, 0) = x;
+            A.at<double>(i, 1) = y;
+            A.at<double>(i, 2) = 1;
+            b.at<double>(i) = -(x * x + y * y);
+        }
+        if (!solve(A, b, s, DECOMP_SVD)) return false;
+        sol = Vec3d(s.at<double>(0), s.at<double>(1), s.at<double>(2));
+        return true;
+    }
     Matx33d A = Matx33d::zeros();
     Vec3d rhs(0, 0, 0);
     for (int i = 0; i < count; ++i) {
@@ -59,8 +71,14 @@ bool kasa(X px, Y py, int count, Point2d o, CircleFit& circle) {
             for (int k = 0; k < 3; ++k) A(r, k) += row[r] * row[k];
         }
     }
+    return solve(A, rhs, sol, DECOMP_CHOLESKY);
+}
+
+//! The fit of the @p count points (px(i), py(i)) about @p o.
+template <class X, class Y>
+bool kasa(X px, Y py, int count, Point2d o, KasaSolve how, CircleFit& circle) {
     Vec3d sol;
-    if (!solve(A, rhs, sol, DECOMP_CHOLESKY)) return false;
+    if (count < 3 || !kasaCoefficients(px, py, count, o, how, sol)) return false;
     const double cx = -sol[0] / 2, cy = -sol[1] / 2;
     const double rr = cx * cx + cy * cy - sol[2];
     if (!(rr > 0)) return false;
@@ -78,13 +96,16 @@ bool kasa(X px, Y py, int count, Point2d o, CircleFit& circle) {
 
 }  // namespace
 
-bool fitCircleKasa(const float* x, const float* y, int count, Point2d origin, CircleFit& circle) {
-    return kasa([x](int i) { return x[i]; }, [y](int i) { return y[i]; }, count, origin, circle);
+bool fitCircleKasa(const float* x, const float* y, int count, Point2d origin, CircleFit& circle,
+                   KasaSolve solve) {
+    return kasa([x](int i) { return x[i]; }, [y](int i) { return y[i]; }, count, origin, solve,
+                circle);
 }
 
-bool fitCircleKasa(const std::vector<Point2d>& points, Point2d origin, CircleFit& circle) {
+bool fitCircleKasa(const std::vector<Point2d>& points, Point2d origin, CircleFit& circle,
+                   KasaSolve solve) {
     return kasa([&points](int i) { return points[i].x; }, [&points](int i) { return points[i].y; },
-                static_cast<int>(points.size()), origin, circle);
+                static_cast<int>(points.size()), origin, solve, circle);
 }
 
 }  // namespace robust

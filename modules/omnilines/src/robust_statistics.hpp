@@ -34,13 +34,24 @@ struct CircleFit {
     double rms = 0;  //!< RMS of |p - centre| - radius over the points (pixels)
 };
 
+//! How fitCircleKasa() solves its linear least squares.
+enum KasaSolve {
+    KASA_NORMAL_EQUATIONS = 0,  //!< the 3x3 normal equations by Cholesky (fast, no allocation)
+    KASA_SVD = 1,               //!< the n x 3 design matrix by SVD (robust to poor conditioning)
+};
+
 /** @brief Kasa's algebraic circle fit: the least squares of x^2 + y^2 + D x + E y + F = 0 over
-    the points taken about @p origin, by its normal equations (Cholesky). An origin near the
-    points (their centroid, or the principal point for a circle about it) keeps the equations
-    well conditioned. False with fewer than 3 points, a singular system or no real circle. */
-bool fitCircleKasa(const float* x, const float* y, int count, Point2d origin, CircleFit& circle);
+    the points taken about @p origin. An origin near the points (their centroid, or the
+    principal point for a circle about it) keeps the normal equations well conditioned; the SVD
+    needs none. The detector's test of circles about the principal point uses the normal
+    equations, the outer border of the principal-point estimate the SVD about (0, 0): each
+    caller keeps the solve it had, so that neither result moves. False with fewer than 3
+    points, a singular system or no real circle. */
+bool fitCircleKasa(const float* x, const float* y, int count, Point2d origin, CircleFit& circle,
+                   KasaSolve solve = KASA_NORMAL_EQUATIONS);
 //! The same fit of @p points.
-bool fitCircleKasa(const std::vector<Point2d>& points, Point2d origin, CircleFit& circle);
+bool fitCircleKasa(const std::vector<Point2d>& points, Point2d origin, CircleFit& circle,
+                   KasaSolve solve = KASA_NORMAL_EQUATIONS);
 
 }  // namespace robust
 }  // namespace omnilines
