@@ -12,7 +12,8 @@
 #include <opencv2/omnilines/model_selection.hpp>
 
 #include "detector_internal.hpp"
-#include "principal_point_internal.hpp"
+#include "line_image_geometry.hpp"
+#include "principal_point_start.hpp"
 
 namespace cv {
 namespace omnilines {
