@@ -12,7 +12,7 @@
 #include <opencv2/omnilines/minimal_solvers.hpp>
 
 #include "exp_detect_common.hpp"
-#include "solver_common.hpp"
+#include "solvers/solver_common.hpp"
 
 using namespace detect_exp;
 using namespace cv::omnilines::solvers;

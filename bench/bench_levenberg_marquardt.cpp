@@ -13,7 +13,7 @@
 #include <chrono>
 #include <cstring>
 
-#include "barreto_levenberg_marquardt.hpp"
+#include "conics/barreto_levenberg_marquardt.hpp"
 #include "exp_ba_common.hpp"
 
 using namespace cv;

@@ -13,7 +13,7 @@
 #include <nlopt.hpp>
 
 #include "exp_detect_common.hpp"
-#include "line_image_geometry.hpp"
+#include "geometry/line_image_geometry.hpp"
 
 using namespace detect_exp;
 using cv::omnilines::detection::brentMinimum;

@@ -15,7 +15,7 @@
 #include <unsupported/Eigen/Polynomials>
 #include <vector>
 
-#include "solver_polynomial.hpp"
+#include "solvers/solver_polynomial.hpp"
 
 using namespace cv::omnilines::solvers;
 

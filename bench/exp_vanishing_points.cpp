@@ -42,7 +42,7 @@
 #include <string>
 #include <vector>
 
-#include "vanishing_edges.hpp"
+#include "simulation/vanishing_edges.hpp"
 
 using namespace cv::omnilines;
 namespace vd = cv::omnilines::vanishing_detail;

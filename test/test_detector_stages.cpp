@@ -6,9 +6,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "detector_internal.hpp"
-#include "line_image_geometry.hpp"
-#include "robust_statistics.hpp"
+#include "detector/detector_internal.hpp"
+#include "geometry/line_image_geometry.hpp"
+#include "numerics/robust_statistics.hpp"
 #include "test_support.hpp"
 
 using namespace cv::omnilines;

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "solver_polynomial.hpp"
+#include "solvers/solver_polynomial.hpp"
 #include "test_minimal_solvers_support.hpp"
 
 using namespace cv::omnilines;

@@ -3,7 +3,7 @@
 // registered at run time and then goes through everything a built-in model goes through —
 // names, pixel <-> ray, the line-image distances of LineImage and of the detector's kernel, the
 // minimal solvers, and detection on a rendered corridor. This is what the "Adding a model" note
-// of modules/omnilines/src/camera_models.hpp describes. It is its own executable
+// of modules/omnilines/src/models/camera_models.hpp describes. It is its own executable
 // (omnilines_registry_tests) so that the main suite keeps exactly the seven built-in models.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -14,8 +14,8 @@
 #include <opencv2/omnilines/synthetic_scene.hpp>
 #include <random>
 
-#include "camera_models.hpp"
-#include "line_image_geometry.hpp"
+#include "geometry/line_image_geometry.hpp"
+#include "models/camera_models.hpp"
 
 using namespace cv::omnilines;
 using models::ModelParams;

@@ -9,7 +9,7 @@
 #include <opencv2/omnilines/synthetic_lines.hpp>
 #include <opencv2/omnilines/synthetic_scene.hpp>
 
-#include "line_image_geometry.hpp"
+#include "geometry/line_image_geometry.hpp"
 #include "test_support.hpp"
 
 using namespace cv::omnilines;

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// The RANSAC template of the detector (modules/omnilines/src/ransac.hpp): the adaptive stopping
-// rule against its closed form, and the loop on a toy estimator with known outliers.
+// The RANSAC template of the detector (modules/omnilines/src/numerics/ransac.hpp): the adaptive
+// stopping rule against its closed form, and the loop on a toy estimator with known outliers.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
-#include "ransac.hpp"
+#include "numerics/ransac.hpp"
 
 using namespace cv::omnilines::detection;
 

@@ -7,8 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "simulation/vanishing_edges.hpp"
 #include "test_support.hpp"
-#include "vanishing_edges.hpp"
 
 using namespace cv::omnilines;
 namespace vd = cv::omnilines::vanishing_detail;

@@ -8,7 +8,7 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
-#include "synthetic_scene_internal.hpp"
+#include "simulation/synthetic_scene_internal.hpp"
 #include "synthetic_truth_distance.hpp"
 #include "test_support.hpp"
 

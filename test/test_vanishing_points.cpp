@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include "simulation/vanishing_edges.hpp"
 #include "test_support.hpp"
-#include "vanishing_edges.hpp"
 
 using namespace cv::omnilines;
 using omnilines_test::cameraZoo;

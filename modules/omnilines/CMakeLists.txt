@@ -24,7 +24,10 @@ if(COMMAND ocv_define_module)
   return()
 endif()
 
-file(GLOB omnilines_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# src/ has one folder per subsystem (doc/architecture.md): models/, geometry/, numerics/,
+# solvers/, detector/, calibration/, conics/, export/, rectification/, and simulation/ (its own
+# library, below).
+file(GLOB_RECURSE omnilines_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB omnilines_headers CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/include/opencv2/omnilines.hpp
      ${CMAKE_CURRENT_SOURCE_DIR}/include/opencv2/omnilines/*.hpp)
@@ -35,10 +38,7 @@ file(GLOB omnilines_headers CONFIGURE_DEPENDS
 # its own library omnilines::sim, with opencv2/omnilines/simulation.hpp, which omnicalib
 # simulate, the tests, the benchmarks and the render sample link.
 file(GLOB omnilines_sim_sources CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/synthetic_scene_*.cpp)
-foreach(name synthetic_lines para_simulation vanishing_edges)
-  list(APPEND omnilines_sim_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
-endforeach()
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/simulation/*.cpp)
 set(omnilines_sim_headers "")
 foreach(name simulation synthetic_lines synthetic_scene paracatadioptric_simulation)
   list(APPEND omnilines_sim_headers

@@ -32,7 +32,8 @@ enum CameraModelType {
 static const int CAMERA_MODEL_COUNT = 7;
 
 /** @brief Number of registered models: CAMERA_MODEL_COUNT plus any model a program added to
-the library's registry (src/camera_models.hpp, registerModel()); ids run from 0 to this - 1. */
+the library's registry (src/models/camera_models.hpp, registerModel()); ids run from 0 to this - 1.
+*/
 CV_EXPORTS_W int cameraModelCount();
 
 //! @brief The command-line name of a model ("para", "equiangular", ...).
