@@ -5,6 +5,7 @@
 #define OMNICALIB_CLI_COMMON_HPP
 
 #include <opencv2/core.hpp>
+#include <opencv2/omnilines/camera_model.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +44,16 @@ double requireRange(double value, double lo, double hi, const std::string& what)
 
 //! The model id omnicalib detect uses for --model auto (not a CameraModelType).
 const int kAutoModel = -1;
+//! True when @p model (a CameraModelType, or kAutoModel) needs --hyper-focal to run.
+inline bool modelNeedsHyperFocal(int model) {
+    return model != kAutoModel && cv::omnilines::cameraModelNeedsHyperFocal(model);
+}
+//! Checks that a model needing the hyper focal got --hyper-focal; throws CliError otherwise.
+inline void requireHyperFocal(int model, bool hyperFocalGiven) {
+    if (modelNeedsHyperFocal(model) && !hyperFocalGiven)
+        badInput("--model " + cv::omnilines::cameraModelName(model) +
+                 " needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
+}
 //! Which model names a command takes.
 enum ModelNames {
     MODELS_ALL = 0,               //!< every camera model (simulate, models)

@@ -164,8 +164,7 @@ void run(const CalibrateImagesOptions& o) {
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
         badInput("--hyper-focal must be a number in (0, 1e7] pixels");
-    if (model == MODEL_HYPER && !o.hyperFocalGiven)
-        badInput("--model hyper needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
+    requireHyperFocal(model, o.hyperFocalGiven);
     if (o.threads < 0) badInput("--threads must be >= 0");
     MultiImageCalibrationParams mp;
     mp.rejectSigmas = requireRange(o.rejectSigmas, 0.5, 100, "--reject-sigmas");
@@ -222,7 +221,7 @@ void run(const CalibrateImagesOptions& o) {
     LineImageDetector::Params dp;
     dp.seed = o.seed;
     dp.maskPolarity = maskPolarityOption(o.invertMask);
-    if (model == MODEL_HYPER) dp.hyperFocal = o.hyperFocal;
+    if (modelNeedsHyperFocal(model)) dp.hyperFocal = o.hyperFocal;
     if (o.threads > 0) cv::setNumThreads(o.threads);
 
     // The principal point: given, or estimated (as by detect) in the first image with

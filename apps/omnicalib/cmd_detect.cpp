@@ -92,13 +92,12 @@ void run(const DetectOptions& o) {
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
         badInput("--hyper-focal must be a number in (0, 1e7] pixels");
-    if (model == MODEL_HYPER && !o.hyperFocalGiven)
-        badInput("--model hyper needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
+    requireHyperFocal(model, o.hyperFocalGiven);
     LineImageDetector::Params params;
     if (!o.params.empty()) params = readParamsFile(o.params);
     params.solver = parseSolver(o.solver);
     params.seed = o.seed;
-    if (model == MODEL_HYPER || (model == kAutoModel && o.hyperFocalGiven))
+    if (modelNeedsHyperFocal(model) || (model == kAutoModel && o.hyperFocalGiven))
         params.hyperFocal = o.hyperFocal;
     if (o.threads < 0) badInput("--threads must be >= 0");
 

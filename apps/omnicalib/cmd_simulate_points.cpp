@@ -113,7 +113,7 @@ void run(const PointsOptions& o) {
     }
     std::printf("%s: %d line-images x %d points, %s", o.output.c_str(), o.lines, o.points,
                 sc.camera.name().c_str());
-    if (sc.camera.type() != MODEL_PERSPECTIVE) std::printf(" r_vl %.2f px", sc.camera.rvl());
+    if (cameraModelHasRvl(sc.camera.type())) std::printf(" r_vl %.2f px", sc.camera.rvl());
     std::printf("\n");
 }
 

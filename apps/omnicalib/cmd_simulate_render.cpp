@@ -66,7 +66,7 @@ void run(const RenderOptions& o) {
     }
     std::printf("%s: %dx%d %s", o.output.c_str(), sc.size.width, sc.size.height,
                 sc.camera.name().c_str());
-    if (sc.camera.type() == MODEL_PERSPECTIVE)
+    if (!cameraModelHasRvl(sc.camera.type()))
         std::printf(" focal %.2f px", sc.camera.hyperFocal());
     else
         std::printf(" r_vl %.2f px", sc.camera.rvl());

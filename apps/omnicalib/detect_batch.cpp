@@ -245,12 +245,11 @@ void runDetectBatch(const DetectBatchOptions& o) {
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
         badInput("--hyper-focal must be a number in (0, 1e7] pixels");
-    if (job.model == MODEL_HYPER && !o.hyperFocalGiven)
-        badInput("--model hyper needs --hyper-focal F (the focal f of [BC Table 2], pixels)");
+    requireHyperFocal(job.model, o.hyperFocalGiven);
     job.params = o.params;
     job.params.solver = parseSolver(o.solver);
     job.params.seed = o.seed;
-    if (job.model == MODEL_HYPER || (job.model == kAutoModel && o.hyperFocalGiven))
+    if (modelNeedsHyperFocal(job.model) || (job.model == kAutoModel && o.hyperFocalGiven))
         job.params.hyperFocal = o.hyperFocal;
     job.ppGiven = !o.principalPoint.empty();
     if (job.ppGiven) job.pp = parsePoint(o.principalPoint, "--principal-point");

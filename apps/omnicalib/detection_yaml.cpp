@@ -84,7 +84,7 @@ void writeDetection(cv::FileStorage& fs, const DetectionResult& r,
     fs << "principal_point"
        << "[" << r.principalPoint.x << r.principalPoint.y << "]";
     fs << "r_vl" << r.rvl;
-    if (r.model == MODEL_HYPER) fs << "hyper_focal" << r.hyperFocal;
+    if (cameraModelNeedsHyperFocal(r.model)) fs << "hyper_focal" << r.hyperFocal;
     fs << "native_parameter" << r.nativeParameter;
     fs << "xi" << r.xi;
     if (!provenance.jointResult) fs << "r_vl_sigma" << r.rvlSigma;
@@ -171,7 +171,7 @@ DetectionResult readDetection(const cv::FileNode& root, std::vector<int>* inlier
     const std::vector<double> pp = numberList(root, "principal_point", 2);
     r.principalPoint = cv::Point2d(pp[0], pp[1]);
     r.rvl = realField(root, "r_vl");
-    if (r.model == MODEL_HYPER) r.hyperFocal = realField(root, "hyper_focal");
+    if (cameraModelNeedsHyperFocal(r.model)) r.hyperFocal = realField(root, "hyper_focal");
     if (!root["native_parameter"].empty()) r.nativeParameter = realField(root, "native_parameter");
     if (!root["xi"].empty()) r.xi = realField(root, "xi");
     if (!root["r_vl_median"].empty()) r.rvlMedian = realField(root, "r_vl_median");

@@ -106,19 +106,20 @@ class CatParbFitterImpl : public CatParbFitter {
         const std::vector<Point2d> pts = readPoints(pointsArr, "CatParbFitter");
         const int distinct = countDistinct(pts);
         if (distinct < 2) return CONIC_FIT_TOO_FEW_POINTS;
-        if (params_.method == CATPARB_EIGEN) {
-            Conic c;
-            const int s = fitCatparb(pts, params_.intrinsics, &c);
-            if (s != CONIC_FIT_OK) return s;
-            conic = c;
-            normal = paracatadioptricNormal(params_.intrinsics, c);
-            return CONIC_FIT_OK;
-        }
+        // CATPARB fits the conic and reads the normal off it; DLE fits the normal and draws
+        // its conic.
+        const bool eigen = params_.method == CATPARB_EIGEN;
+        Conic c;
         Vec3d n;
-        const int s = fitDle(pts, params_.intrinsics, &n);
+        const int s =
+            eigen ? fitCatparb(pts, params_.intrinsics, &c) : fitDle(pts, params_.intrinsics, &n);
         if (s != CONIC_FIT_OK) return s;
+        if (eigen)
+            n = paracatadioptricNormal(params_.intrinsics, c);
+        else
+            c = paracatadioptricLineImage(params_.intrinsics, n);
+        conic = c;
         normal = n;
-        conic = paracatadioptricLineImage(params_.intrinsics, n);
         return CONIC_FIT_OK;
     }
 

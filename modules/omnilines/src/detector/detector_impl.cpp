@@ -180,10 +180,10 @@ void LineImageDetectorImpl::checkInputs(InputArray image, int model, Point2d pp,
     if (model < 0 || model >= cameraModelCount())
         CV_Error_(Error::StsBadArg,
                   ("LineImageDetector::detect: unknown camera model id %d", model));
-    if (model == MODEL_PERSPECTIVE)
+    if (!cameraModelHasRvl(model))
         CV_Error(Error::StsBadArg,
                  "LineImageDetector::detect: the perspective model has no r_vl to estimate");
-    if (model == MODEL_HYPER && !(params_.hyperFocal > 0))
+    if (cameraModelNeedsHyperFocal(model) && !(params_.hyperFocal > 0))
         CV_Error(Error::StsBadArg,
                  "LineImageDetector::detect: the hyper model needs a hyper focal > 0 "
                  "(CameraDescription::hyperFocal or Params::hyperFocal)");
@@ -365,7 +365,7 @@ void LineImageDetectorImpl::toImagePixels(int scale, Point2d pp, Size fullSize,
     result.workingScale = s;
     result.imageSize = fullSize;
     result.principalPoint = pp;
-    result.hyperFocal = result.model == MODEL_HYPER ? params_.hyperFocal : 0;
+    result.hyperFocal = cameraModelNeedsHyperFocal(result.model) ? params_.hyperFocal : 0;
     result.rvl *= s;
     result.rvlMedian *= s;
     result.rvlSigma *= s;
@@ -401,7 +401,7 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
     result.model = model;
     result.imageSize = gray_.size();
     result.principalPoint = pp;
-    result.hyperFocal = model == MODEL_HYPER ? params_.hyperFocal : 0;
+    result.hyperFocal = cameraModelNeedsHyperFocal(model) ? params_.hyperFocal : 0;
 
     // Stages 1-3: edges, valid area, edge chains, no circles about the principal point.
     stage("valid area");

@@ -69,6 +69,33 @@ void checkNoSkew(const Matx33d& k, const char* format) {
                   ("%s has no skew: fit the model with keepSkew = false", format));
 }
 
+//! A Kalibr camchain of one camera: the coverage comments, then cam0 with the intrinsics
+//! `leadingIntrinsics` fx fy cx cy (Kalibr's omni model puts xi first) and four distortion terms.
+template <class Model>
+std::string kalibrCamchain(const Model& model, Size imageSize, const std::string& sourceModel,
+                           const std::string& kalibrName, const std::string& cameraModel,
+                           const std::string& leadingIntrinsics,
+                           const std::string& distortionModel) {
+    checkSize(imageSize);
+    const Matx33d& k = model.K;
+    checkNoSkew(k, ("Kalibr's " + cameraModel + " model").c_str());
+    std::string s = coverageComments("Kalibr camchain (" + kalibrName + ")", sourceModel,
+                                     model.maxElevation, model.maxError, model.rmsError,
+                                     model.exact, model.yNegated, k(1, 1), model.droppedSkew);
+    s += "cam0:\n";
+    s += "  camera_model: " + cameraModel + "\n";
+    s += "  intrinsics: [" + leadingIntrinsics + number(k(0, 0)) + ", " + number(k(1, 1)) + ", " +
+         number(k(0, 2)) + ", " + number(k(1, 2)) + "]\n";
+    s += "  distortion_model: " + distortionModel + "\n";
+    s += "  distortion_coeffs: [" + number(model.D[0]) + ", " + number(model.D[1]) + ", " +
+         number(model.D[2]) + ", " + number(model.D[3]) + "]\n";
+    s += "  resolution: [" + std::to_string(imageSize.width) + ", " +
+         std::to_string(imageSize.height) + "]\n";
+    s += "  cam_overlaps: []\n";
+    s += "  rostopic: /cam0/image_raw\n";
+    return s;
+}
+
 }  // namespace
 
 void writeOpenCVOmnidir(FileStorage& fs, const MeiModel& model, Size imageSize,
@@ -95,46 +122,14 @@ void writeOpenCVFisheye(FileStorage& fs, const KannalaBrandtModel& model, Size i
 
 std::string kalibrOmniCamchain(const MeiModel& model, Size imageSize,
                                const std::string& sourceModel) {
-    checkSize(imageSize);
-    const Matx33d& k = model.K;
-    checkNoSkew(k, "Kalibr's omni model");
-    std::string s = coverageComments("Kalibr camchain (omni-radtan)", sourceModel,
-                                     model.maxElevation, model.maxError, model.rmsError,
-                                     model.exact, model.yNegated, k(1, 1), model.droppedSkew);
-    s += "cam0:\n";
-    s += "  camera_model: omni\n";
-    s += "  intrinsics: [" + number(model.xi) + ", " + number(k(0, 0)) + ", " + number(k(1, 1)) +
-         ", " + number(k(0, 2)) + ", " + number(k(1, 2)) + "]\n";
-    s += "  distortion_model: radtan\n";
-    s += "  distortion_coeffs: [" + number(model.D[0]) + ", " + number(model.D[1]) + ", " +
-         number(model.D[2]) + ", " + number(model.D[3]) + "]\n";
-    s += "  resolution: [" + std::to_string(imageSize.width) + ", " +
-         std::to_string(imageSize.height) + "]\n";
-    s += "  cam_overlaps: []\n";
-    s += "  rostopic: /cam0/image_raw\n";
-    return s;
+    return kalibrCamchain(model, imageSize, sourceModel, "omni-radtan", "omni",
+                          number(model.xi) + ", ", "radtan");
 }
 
 std::string kalibrEquidistantCamchain(const KannalaBrandtModel& model, Size imageSize,
                                       const std::string& sourceModel) {
-    checkSize(imageSize);
-    const Matx33d& k = model.K;
-    checkNoSkew(k, "Kalibr's pinhole model");
-    std::string s = coverageComments("Kalibr camchain (pinhole-equi)", sourceModel,
-                                     model.maxElevation, model.maxError, model.rmsError,
-                                     model.exact, model.yNegated, k(1, 1), model.droppedSkew);
-    s += "cam0:\n";
-    s += "  camera_model: pinhole\n";
-    s += "  intrinsics: [" + number(k(0, 0)) + ", " + number(k(1, 1)) + ", " + number(k(0, 2)) +
-         ", " + number(k(1, 2)) + "]\n";
-    s += "  distortion_model: equidistant\n";
-    s += "  distortion_coeffs: [" + number(model.D[0]) + ", " + number(model.D[1]) + ", " +
-         number(model.D[2]) + ", " + number(model.D[3]) + "]\n";
-    s += "  resolution: [" + std::to_string(imageSize.width) + ", " +
-         std::to_string(imageSize.height) + "]\n";
-    s += "  cam_overlaps: []\n";
-    s += "  rostopic: /cam0/image_raw\n";
-    return s;
+    return kalibrCamchain(model, imageSize, sourceModel, "pinhole-equi", "pinhole", "",
+                          "equidistant");
 }
 
 std::string colmapCamerasTxt(const KannalaBrandtModel& model, Size imageSize,

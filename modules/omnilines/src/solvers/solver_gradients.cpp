@@ -184,6 +184,28 @@ bool secondOrderSolve(const TwoPointSample& s, double K1, double K2, double* R,
     return found;
 }
 
+//! The reduced 4x4 systems of [BC eq 32, 33]: two point rows and two gradient rows filled by
+//! `rows(point, gradient, pointRow, gradientRow)`, solved for the null vector m; false when
+//! the sample is degenerate or m has n_z = 0 (m(3) is n_z in both parametrisations).
+template <class Rows>
+bool solveReducedSecondOrder(const std::vector<Point2d>& centred,
+                             const std::vector<Vec2d>& gradients,
+                             std::vector<LineImageCandidate>* out, int normal, Rows rows,
+                             TwoPointSample* s, Eigen::Vector4d* m) {
+    CV_Assert(out);
+    requireNormalChoice(normal);
+    if (!prepareTwoPointSample(1, centred, gradients, s)) return false;
+    Eigen::Matrix4d A;
+    for (int i = 0; i < 2; ++i) {
+        Eigen::RowVector4d pointRow, gradientRow;
+        rows(s->p[i], s->g[i], pointRow, gradientRow);
+        A.row(i) = pointRow;
+        A.row(2 + i) = gradientRow;
+    }
+    if (!leastSquaresNullVector(A, m)) return false;
+    return std::abs((*m)(3)) > 1e-12 * m->norm();
+}
+
 }  // namespace
 
 int solveTwoPointsFirstOrderRvl(int mirrorSign, const std::vector<Point2d>& centred,
@@ -221,21 +243,15 @@ int solveTwoPointsFirstOrder(int model, double hyperFocal, const std::vector<Poi
 int solveTwoPointsSecondOrderEquiangular(const std::vector<Point2d>& centred,
                                          const std::vector<Vec2d>& gradients,
                                          std::vector<LineImageCandidate>* out, int normal) {
-    CV_Assert(out);
-    requireNormalChoice(normal);
-    TwoPointSample s;
-    if (!prepareTwoPointSample(1, centred, gradients, &s)) return 0;
     // [BC eq 32]: K1 = pi/2, K2 = pi; m = (n_x R, n_y R, n_z R, n_z).
-    Eigen::Matrix4d A;
-    for (int i = 0; i < 2; ++i) {
-        const WorkPoint& p = s.p[i];
-        const WorkGradient& g = s.g[i];
-        A.row(i) << p.x, p.y, kPi / 2 * p.rho, -kPi / 2 * p.rho * p.rho;
-        A.row(2 + i) << -g.gy, g.gx, -kPi / 2 * g.cOverRho, kPi * g.c;
-    }
+    const auto rows = [](const WorkPoint& p, const WorkGradient& g, Eigen::RowVector4d& pr,
+                         Eigen::RowVector4d& gr) {
+        pr << p.x, p.y, kPi / 2 * p.rho, -kPi / 2 * p.rho * p.rho;
+        gr << -g.gy, g.gx, -kPi / 2 * g.cOverRho, kPi * g.c;
+    };
+    TwoPointSample s;
     Eigen::Vector4d m;
-    if (!leastSquaresNullVector(A, &m)) return 0;
-    if (!(std::abs(m(3)) > 1e-12 * m.norm())) return 0;  // n_z = 0
+    if (!solveReducedSecondOrder(centred, gradients, out, normal, rows, &s, &m)) return 0;
     const double R = m(2) / m(3);
     return pushCandidate(MODEL_EQUIANGULAR, R, 0.0, Eigen::Vector3d(m(0), m(1), m(2)), s, normal,
                          out);
@@ -244,21 +260,15 @@ int solveTwoPointsSecondOrderEquiangular(const std::vector<Point2d>& centred,
 int solveTwoPointsSecondOrderOrthographic(const std::vector<Point2d>& centred,
                                           const std::vector<Vec2d>& gradients,
                                           std::vector<LineImageCandidate>* out, int normal) {
-    CV_Assert(out);
-    requireNormalChoice(normal);
-    TwoPointSample s;
-    if (!prepareTwoPointSample(1, centred, gradients, &s)) return 0;
     // [BC eq 33]: alpha ~ -R + r^2 / (2R); m = (n_x R, n_y R, n_z R^2, n_z).
-    Eigen::Matrix4d A;
-    for (int i = 0; i < 2; ++i) {
-        const WorkPoint& p = s.p[i];
-        const WorkGradient& g = s.g[i];
-        A.row(i) << p.x, p.y, 1.0, -p.rho * p.rho / 2;
-        A.row(2 + i) << -g.gy, g.gx, 0.0, g.c;
-    }
+    const auto rows = [](const WorkPoint& p, const WorkGradient& g, Eigen::RowVector4d& pr,
+                         Eigen::RowVector4d& gr) {
+        pr << p.x, p.y, 1.0, -p.rho * p.rho / 2;
+        gr << -g.gy, g.gx, 0.0, g.c;
+    };
+    TwoPointSample s;
     Eigen::Vector4d m;
-    if (!leastSquaresNullVector(A, &m)) return 0;
-    if (!(std::abs(m(3)) > 1e-12 * m.norm())) return 0;  // n_z = 0
+    if (!solveReducedSecondOrder(centred, gradients, out, normal, rows, &s, &m)) return 0;
     const double R2 = m(2) / m(3);
     if (!(R2 > 0)) return 0;
     const double R = std::sqrt(R2);

@@ -183,11 +183,14 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
         // Kappa selection
         CV_PROP_RW double kappaFraction = 1.0;  //!< share of accumulated kappa kept
         // RANSAC
-        CV_PROP_RW int solver = SOLVER_3PT;     //!< a MinimalSolverType
-        CV_PROP_RW double hyperFocal = 0;       //!< the focal f of MODEL_HYPER (required for hyper)
-        CV_PROP_RW int ransacIterations = 150;  //!< attempts per extracted line-image (at most)
-        CV_PROP_RW double thresholdPx = 1.5;    //!< delta_px of @cite BermudezCameo2015 Fig. 15
-        CV_PROP_RW int minInliers = 30;         //!< fewer inliers: not a line-image
+        CV_PROP_RW int solver = SOLVER_3PT;  //!< a MinimalSolverType
+        //! The focal f of MODEL_HYPER for the shorthand forms of detect() that take a model id.
+        //! A camera is described by CameraDescription (which carries its own hyperFocal); this
+        //! field is read only when the description's is 0, and is kept for those shorthands.
+        CV_PROP_RW double hyperFocal = 0;
+        CV_PROP_RW int ransacIterations = 150;   //!< attempts per extracted line-image (at most)
+        CV_PROP_RW double thresholdPx = 1.5;     //!< delta_px of @cite BermudezCameo2015 Fig. 15
+        CV_PROP_RW int minInliers = 30;          //!< fewer inliers: not a line-image
         CV_PROP_RW double minExtentDegrees = 8;  //!< smaller angle on the great circle: dropped
         CV_PROP_RW int maxLinesPerChain = 6;     //!< line-images extracted from one chain at most
         /** A prior range for r_vl (pixels): RANSAC candidates outside it are discarded. 0 and 0
