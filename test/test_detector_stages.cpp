@@ -113,6 +113,48 @@ TEST_CASE("circles about the principal point are recognised, line-images are not
     CHECK(isConcentricCircle(c, 4, pp, 3.0, 20 * kPi / 180));
 }
 
+TEST_CASE("the spread of points about a circle centred near the principal point", "[detector]") {
+    const cv::Point2d pp(320, 240);
+    const double span = 48 * kPi / 180, minArc = 20 * kPi / 180;
+    // A catadioptric rim arc at r = 210 (elevation 137 deg for an equiangular r_vl of 140 px),
+    // about a centre 4.5 px from pp, with +-0.3 px of seeded noise.
+    cv::RNG rng(7);
+    std::vector<cv::Point2d> rim = arc(pp + cv::Point2d(4, -2), 210, 0.2, 0.2 + span, 180);
+    for (cv::Point2d& p : rim) p += cv::Point2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
+    // The real line-image that runs tangent to that circle: n = (sin b, 0, cos b) with
+    // cot(theta_0) = -tan b at azimuth 0, over the same 48 deg of azimuth.
+    const CameraModel equiangular(MODEL_EQUIANGULAR, 140, pp);
+    const double b = 47 * kPi / 180;
+    std::vector<cv::Point2d> line;
+    for (int i = 0; i < 180; ++i) {
+        const double phi = -span / 2 + span * i / 179;
+        const double theta = std::atan2(1.0, -std::tan(b) * std::cos(phi));  // cot = -tan b cos
+        cv::Point2d px;
+        REQUIRE(equiangular.rayToPixel(cv::Vec3d(std::sin(theta) * std::cos(phi),
+                                                 std::sin(theta) * std::sin(phi), std::cos(theta)),
+                                       px));
+        line.push_back(px);
+    }
+    const EdgeChains c = chainsOf({rim, line, arc(pp, 210, 0, 0.15, 60),  // rim, line, short arc
+                                   arc(pp + cv::Point2d(20, 0), 210, 0.2, 0.2 + span, 180)});
+    std::vector<std::vector<int> > idx(4);
+    for (int k = 0; k < 4; ++k)
+        for (int i = c.begin[k]; i < c.begin[k + 1]; ++i) idx[k].push_back(i);
+    const auto spread = [&](const std::vector<int>& i) {
+        return concentricCircleSpread(c, i, pp, 3.0, minArc);
+    };
+    // The rim: the noise's RMS, 0.3 / sqrt(3) * sqrt(2) = 0.24 px at most (measured 0.18).
+    CHECK(spread(idx[0]) < 0.25);
+    // The line bends 44 px (1 - cos(24 deg)) = 3.8 px away from the circle at its ends, less
+    // what a centre within 6 px absorbs: measured 1.04 px.
+    CHECK(spread(idx[1]) > 0.8);
+    CHECK(std::isinf(spread(idx[2])));  // 8.6 deg of azimuth: too short to tell
+    CHECK(spread(idx[3]) > 1.0);        // a circle whose centre is 20 px off: measured 1.14 px
+    // The same line over 12 deg of azimuth only is not tested (ambiguous).
+    const std::vector<int> middle(idx[1].begin() + 67, idx[1].begin() + 112);
+    CHECK(std::isinf(spread(middle)));
+}
+
 TEST_CASE("edge chains of a disk: one closed chain on the circle, sub-pixel", "[detector]") {
     const cv::Point2d c(160.3, 119.7);
     const double radius = 70;

@@ -75,6 +75,19 @@ void extractEdgeChains(const Mat& gray, const Mat& valid, const LineImageDetecto
 bool isConcentricCircle(const EdgeChains& chains, int c, Point2d principalPoint, double tolerancePx,
                         double minAngleRad);
 
+/** @brief How well the points @p idx (global indices, chain order) fit a circle about the
+    principal point: the smallest spread (RMS about their mean, pixels) of their distances from a
+    centre within max(@p tolerancePx, 3 % of the radius) of @p principalPoint; infinity when they
+    span @p minAngleRad of azimuth or less (too short to tell). A rim, a ring of the mirror or an
+    occlusion circle fits at any elevation, where isConcentricPlane() catches only circles near
+    the vanishing-line circle (a circle at elevation theta_0 is best fitted by a plane tilted
+    |90 deg - theta_0| from perpendicular to the axis). A real line-image running tangent to such
+    a circle bends away from it by D (1 - cos dphi), D = r'(theta_0) |sin theta_0 cos theta_0|
+    less the tolerance: tens of pixels on a real lens, so over 20 deg its spread is a few tenths
+    of a pixel, against the line-image fit's residual; the caller compares the two. */
+double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& idx,
+                              Point2d principalPoint, double tolerancePx, double minAngleRad);
+
 //! kappa = size * angle covered about the principal point (radians) [BC §5].
 double chainKappa(const EdgeChains& chains, int c, Point2d principalPoint);
 //! The same kappa for the points @p idx (global indices, in chain order).

@@ -5,6 +5,7 @@
 // (radial line-images carry none). Also the rejection of circles about the principal point.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "detector/detector_internal.hpp"
@@ -61,6 +62,53 @@ bool isConcentricCircle(const EdgeChains& chains, int c, Point2d pp, double tole
         return false;
     return circle.rms < 1.0 && std::hypot(circle.centre.x, circle.centre.y) <
                                    std::max(tolerancePx, 0.03 * circle.radius);
+}
+
+/* The spread of the distances of the points from c: sqrt(mean (|p - c| - mean)^2). */
+static double radialSpread(const EdgeChains& chains, const std::vector<int>& idx, Point2d c) {
+    double sum = 0, sum2 = 0;
+    for (int i : idx) {
+        const double r = std::hypot(chains.x[i] - c.x, chains.y[i] - c.y);
+        sum += r;
+        sum2 += r * r;
+    }
+    const double n = static_cast<double>(idx.size()), mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& idx, Point2d pp,
+                              double tolerancePx, double minAngleRad) {
+    const double kUntested = std::numeric_limits<double>::infinity();
+    const int n = static_cast<int>(idx.size());
+    if (n < 8 || pointsKappa(chains, idx, pp) <= n * minAngleRad) return kUntested;
+    // Linearised about pp: |p - pp - d| = r - d.u (u the unit radial direction), so the circle
+    // with centre pp + d and radius rho is the least squares of r_i = rho + d.u_i (3 unknowns).
+    Matx33d A = Matx33d::zeros();
+    Vec3d rhs(0, 0, 0);
+    double sumR = 0;
+    for (int i : idx) {
+        const double dx = chains.x[i] - pp.x, dy = chains.y[i] - pp.y, r = std::hypot(dx, dy);
+        if (!(r > 0)) return kUntested;
+        const Vec3d row(1.0, dx / r, dy / r);
+        A += row * row.t();
+        rhs += r * row;
+        sumR += r;
+    }
+    const double tol = std::max(tolerancePx, 0.03 * sumR / n);
+    double best = kUntested;
+    Vec3d sol;
+    if (solve(A, rhs, sol, DECOMP_CHOLESKY) && std::hypot(sol[1], sol[2]) <= tol)
+        best = radialSpread(chains, idx, Point2d(pp.x + sol[1], pp.y + sol[2]));
+    if (best < kUntested) return best;
+    // The best centre outside the tolerance disc lies on its edge: scanned every 11.25 deg.
+    const int kEdgeCentres = 32;
+    for (int k = 0; k < kEdgeCentres; ++k) {
+        const double a = 2 * models::kPi * k / kEdgeCentres;
+        best = std::min(
+            best,
+            radialSpread(chains, idx, Point2d(pp.x + tol * std::cos(a), pp.y + tol * std::sin(a))));
+    }
+    return best;
 }
 
 std::vector<int> selectChainsByKappa(const std::vector<double>& kappa, double fraction) {

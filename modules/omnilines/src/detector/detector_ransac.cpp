@@ -27,6 +27,14 @@ const double kConfidence = 0.995;
 const double kNearlyAll = 0.95;
 //! A continuation shorter than this (samples) never makes a run a curved contour.
 const int kMinContinuation = 8;
+//! Inliers on a circle about the principal point over more than this azimuth are a rim, a ring
+//! or an occlusion circle (fitsConcentricCircle); the chains' own test uses the same 20 deg.
+const double kConcentricArc = 20 * 3.14159265358979323846 / 180;
+//! A run is a circle about the principal point unless the line-image fits it this much better
+//! (RMS ratio): the evidence for a real line has to be clear, not a tie [issue: rims as lines].
+const double kConcentricAmbiguity = 1.5;
+//! ... plus this floor (pixels), for runs whose line-image residual is near zero.
+const double kConcentricFloorPx = 0.1;
 //! Share of a continuation that leaves the line-image when the contour is curved.
 const double kCurvedShare = 0.3;
 
@@ -179,6 +187,23 @@ void removeRun(Scratch& s) {
         keep.push_back(idx);
     }
     s.remaining.swap(keep);
+}
+
+/** True when the run s.run is a circle about the principal point rather than the line-image
+    @p n: its points fit such a circle (concentricCircleSpread()) within half the inlier
+    threshold, and no clearly worse than the line-image (kConcentricAmbiguity times its RMS
+    pixel residual, at the rays s.chainRays of the chain starting at @p b, plus a floor). */
+bool fitsConcentricCircle(const EdgeChains& chains, Point2d pp, int b, const Vec3d& n,
+                          double thresholdPx, Scratch& s) {
+    const double spread = concentricCircleSpread(chains, s.run, pp, 3.0, kConcentricArc);
+    if (!(spread < 0.5 * thresholdPx)) return false;
+    double sum2 = 0;
+    for (int idx : s.run) {
+        const double e = approximateDistance(s.chainRays, idx - b, n);
+        sum2 += e * e;
+    }
+    const double lineRms = std::sqrt(sum2 / s.run.size());
+    return spread < kConcentricAmbiguity * lineRms + kConcentricFloorPx;
 }
 
 /** Final check and normal of one extracted run at the calibration of s.chainRays: refits the
@@ -432,7 +457,8 @@ class UncalibratedBody : public ParallelLoopBody {
                                   std::max(lo_, R / 1.2), std::min(hi_, R * 1.2), n, 64);
             line.normal = n;
             line.inliers = s.run;
-            if (isConcentricPlane(n, params_.concentricTiltDegrees))
+            if (isConcentricPlane(n, params_.concentricTiltDegrees) ||
+                fitsConcentricCircle(chains_, pp_, b, n, params_.thresholdPx, s))
                 line.verdict = CANDIDATE_CONCENTRIC;
             else if (isCurvedContour(model_, line.rvl, chains_, pp_, s.remaining, s.run,
                                      params_.thresholdPx, s))
@@ -493,7 +519,8 @@ class CalibratedBody : public ParallelLoopBody {
             line.rvl = R_;
             line.normal = n;
             line.inliers = s.run;
-            if (isConcentricPlane(n, params_.concentricTiltDegrees))
+            if (isConcentricPlane(n, params_.concentricTiltDegrees) ||
+                fitsConcentricCircle(chains_, pp_, b, n, params_.thresholdPx, s))
                 line.verdict = CANDIDATE_CONCENTRIC;
             else if (isCurvedContour(model_, R_, chains_, pp_, s.remaining, s.run,
                                      params_.thresholdPx, s))
