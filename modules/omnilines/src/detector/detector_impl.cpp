@@ -7,6 +7,7 @@
 
 #include "detector/detector_internal.hpp"
 #include "detector/detector_rvl_consensus.hpp"
+#include "numerics/robust_statistics.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -18,6 +19,49 @@ CameraModel DetectionResult::camera() const {
 }
 
 namespace {
+
+using namespace detection;
+
+/** The part of the consensus r_vl's uncertainty that the votes share: the delete-a-group
+    jackknife (groupJackknifeSigma()) with the line-images grouped by elevation (four bands of
+    the median radius of their inliers, out to the largest) and, separately, by the quadrant of
+    their azimuth about the principal point; the root of their mean variance. The first is the
+   lens's departure from the ideal model, which differs with elevation; the second the principal
+    point's error, which pulls the lines of one side one way. */
+double sharedCauseSigma(const EdgeChains& chains, const std::vector<ChainLine>& lines,
+                        const std::vector<RvlVote>& votes, Point2d pp) {
+    const int kGroups = 4;
+    const size_t n = lines.size();
+    std::vector<double> radius(n, 0), azimuth(n, 0);
+    double largest = 0;
+    std::vector<double> r;
+    for (size_t i = 0; i < n; ++i) {
+        r.clear();
+        double sx = 0, sy = 0;
+        for (int k : lines[i].inliers) {
+            const double dx = chains.x[k] - pp.x, dy = chains.y[k] - pp.y;
+            r.push_back(std::hypot(dx, dy));
+            sx += dx;
+            sy += dy;
+        }
+        if (r.empty()) continue;
+        radius[i] = robust::median(r);
+        azimuth[i] = std::atan2(sy, sx);
+        largest = std::max(largest, radius[i]);
+    }
+    if (!(largest > 0)) return 0;
+    std::vector<int> band(n), quadrant(n);
+    for (size_t i = 0; i < n; ++i) {
+        band[i] = std::min(kGroups - 1, static_cast<int>(kGroups * radius[i] / largest));
+        quadrant[i] = std::min(kGroups - 1, static_cast<int>(kGroups * (azimuth[i] + models::kPi) /
+                                                             (2 * models::kPi)));
+    }
+    // Each jackknife of four groups is itself uncertain by about 40 % (3 degrees of freedom);
+    // their mean variance is steadier than either, and than their maximum.
+    const double byBand = groupJackknifeSigma(votes, band, kGroups);
+    const double byQuadrant = groupJackknifeSigma(votes, quadrant, kGroups);
+    return std::sqrt(0.5 * (byBand * byBand + byQuadrant * byQuadrant));
+}
 
 using namespace detection;
 
@@ -483,7 +527,7 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
     stage("votes");
     const RvlConsensus consensus = vote();
     result.rvlMedian = consensus.rvl;
-    result.rvlSigma = consensus.sigma;
+    result.rvlSigma = std::max(consensus.sigma, sharedCauseSigma(chains_, stage1_, votes, pp));
     const double Rmed = consensus.rvl;
 
     // Stage 6: joint refinement over the line-images that agree with the consensus, at most

@@ -146,6 +146,40 @@ RvlConsensus combineRvlVotes(const std::vector<RvlVote>& votes, double rejectZ) 
     return out;
 }
 
+double groupJackknifeSigma(const std::vector<RvlVote>& votes, const std::vector<int>& group,
+                           int groups, double rejectZ) {
+    CV_Assert(votes.size() == group.size() && groups > 0);
+    const RvlConsensus full = combineRvlVotes(votes, rejectZ);
+    if (!std::isfinite(full.sigma)) return 0;
+    // Each group's share h_g of the consensus's weight (inliers, 1 / (s_i^2 + tau^2) in log).
+    const double tauRel = full.tau / full.rvl;
+    std::vector<double> share(groups, 0);
+    double total = 0;
+    for (size_t i = 0; i < votes.size(); ++i) {
+        if (!full.inlier[i] || group[i] < 0 || group[i] >= groups) continue;
+        const double s = votes[i].sigma / votes[i].rvl, w = 1 / (s * s + tauRel * tauRel);
+        share[group[i]] += w;
+        total += w;
+    }
+    if (!(total > 0)) return 0;
+    std::vector<RvlVote> rest;
+    double ss = 0;
+    int G = 0;
+    for (int g = 0; g < groups; ++g) {
+        if (!(share[g] > 0)) continue;
+        rest.clear();
+        for (size_t i = 0; i < votes.size(); ++i)
+            if (group[i] != g) rest.push_back(votes[i]);
+        if (rest.size() < 2) continue;
+        const RvlConsensus c = combineRvlVotes(rest, rejectZ);
+        if (!std::isfinite(c.rvl) || !std::isfinite(c.sigma)) continue;
+        const double h = share[g] / total, d = (1 - h) * (c.rvl - full.rvl);
+        ss += d * d;
+        ++G;
+    }
+    return G >= 3 ? std::sqrt(G / (G - 1.0) * ss) : 0.0;
+}
+
 }  // namespace detection
 }  // namespace omnilines
 }  // namespace cv

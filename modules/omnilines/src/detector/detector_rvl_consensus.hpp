@@ -55,6 +55,21 @@ method of moments (DerSimonian and Laird) over them, and the mean weighted by
 sigma do not vote; with none left, the plain median is returned with an infinite sigma. */
 RvlConsensus combineRvlVotes(const std::vector<RvlVote>& votes, double rejectZ = 3.0);
 
+/** @brief The delete-a-group jackknife standard deviation of the consensus r_vl (pixels).
+
+The votes of one image are not independent: the lines at one elevation share the lens's
+departure from the ideal model there, the lines on one side share the principal point's error,
+so which line-images an image happens to have moves its r_vl more than the votes' own scatter
+divided by their number says. With the votes grouped by such a shared cause (@p group[i] in
+[0, @p groups), negative for none), the consensus R is recomputed without each group g in turn
+(R_(-g)). For a weighted mean R_(-g) - R = -h_g / (1 - h_g) (R_g - R), h_g the group's share of
+the weight, and Var R = sum_g h_g^2 Var R_g; so with the groups as clusters,
+sigma^2 = G / (G - 1) sum_g (1 - h_g)^2 (R_(-g) - R)^2 over the G groups with votes (the
+cluster-robust variance, with its small-sample factor). Unlike the plain jackknife it does not
+blow up when one group holds most of the weight. 0 with fewer than 3 groups. */
+double groupJackknifeSigma(const std::vector<RvlVote>& votes, const std::vector<int>& group,
+                           int groups, double rejectZ = 3.0);
+
 }  // namespace detection
 }  // namespace omnilines
 }  // namespace cv
