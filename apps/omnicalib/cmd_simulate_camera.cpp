@@ -150,9 +150,22 @@ RenderParams resolveRenderParams(const SimRenderOptions& o) {
     return p;
 }
 
+//! The names of the catadioptric models of the registry, comma separated.
+static std::string catadioptricModelNames() {
+    std::string names;
+    for (int m = 0; m < cv::omnilines::cameraModelCount(); ++m) {
+        if (!cv::omnilines::cameraModelHasRvl(m)) continue;
+        const double focal = cv::omnilines::cameraModelNeedsHyperFocal(m) ? 1000 : 0;
+        if (!CameraModel(m, 100, cv::Point2d(0, 0), focal).isCatadioptric()) continue;
+        names += (names.empty() ? "" : ", ") + cv::omnilines::cameraModelName(m);
+    }
+    return names;
+}
+
 void checkOpticsForCamera(const CameraModel& camera, const RenderParams& p) {
     if (p.reflection && !camera.isCatadioptric())
-        badInput("--reflection is for catadioptric models (para, hyper), not " + camera.name());
+        badInput("--reflection is for catadioptric models (" + catadioptricModelNames() +
+                 "), not " + camera.name());
     if (p.rimBand && !std::isfinite(renderFieldOfViewRadius(camera, p)))
         badInput("--rim-band needs a bounded field of view: give --max-elevation or --circle for " +
                  camera.name());

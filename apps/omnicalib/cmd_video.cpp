@@ -222,8 +222,7 @@ void writeSummary(OutputFiles& outputs, const std::string& path, const VideoOpti
 void run(const VideoOptions& o) {
     const int model = parseModel(o.model, MODELS_WITH_RVL);
     parseSolver(o.solver);
-    if (model == cv::omnilines::MODEL_HYPER && !(o.hyperFocal > 0))
-        badInput("the hyper model needs --hyper-focal F > 0");
+    requireHyperFocal(model, o.hyperFocal > 0);
     requireRange(o.hyperFocal, 0, 1e7, "--hyper-focal");
     if (o.threads < 1 || o.threads > 256) badInput("--threads must be from 1 to 256");
     if (!o.principalPoint.empty()) parsePoint(o.principalPoint, "--principal-point");
