@@ -5,7 +5,7 @@
 # SHARED_DATA_DIR/real-calibrated and SHARED_DATA_DIR/real. Writes doc/data/real_images.csv,
 # doc/data/real_images_per_image.csv, doc/data/real_images.md and the overlays
 # doc/figures/real_images_*.jpg (512 px wide); the YAML results stay in BUILD_DIR/real-images.
-# The input images are read in place, never copied. Takes about 10 min on 2 cores.
+# The input images are read in place, never copied. Takes about 2 min on 2 cores.
 # Usage: tools/real_images.sh [BUILD_DIR] [SHARED_DATA_DIR]
 #   BUILD_DIR        default: build (configured with cmake; omnicalib and exp_real_images built)
 #   SHARED_DATA_DIR  default: ../shared/data
