@@ -49,22 +49,23 @@ TEST_CASE("r_vl cluster jackknife: shared offsets count, independent noise does 
     const RvlConsensus iid = combineRvlVotes(v);
     // Independent votes: the jackknife estimates the same uncertainty as the consensus (within
     // the jackknife's own ~40 % error with 4 groups; measured 0.91 x).
-    const double jkIid = groupJackknifeSigma(v, byIndex, 4);
+    const double jkIid = groupJackknifeSigma(v, combineRvlVotes(v), byIndex, 4);
     CHECK(jkIid > 0.3 * iid.sigma);
     CHECK(jkIid < 2.5 * iid.sigma);
     // A shared offset per group (-3, -1, +1, +3 px: a lens misfit by elevation band): the mean
     // of 4 group means moves by about sd(offsets) / sqrt(4) = 1.1 px, far above the 0.24 px of
     // the votes' own precision.
     for (size_t i = 0; i < v.size(); ++i) v[i].rvl += -3.0 + 2.0 * byIndex[i];
-    const double jkGrouped = groupJackknifeSigma(v, byIndex, 4);
+    const double jkGrouped = groupJackknifeSigma(v, combineRvlVotes(v), byIndex, 4);
     CHECK(jkGrouped > 0.6);  // measured 1.22 px
     CHECK(jkGrouped > 2 * iid.sigma);
     // The same votes grouped without regard to the offsets see far less shared error.
-    CHECK(groupJackknifeSigma(v, interleaved, 4) < 0.5 * jkGrouped);  // measured 0.15 px
+    CHECK(groupJackknifeSigma(v, combineRvlVotes(v), interleaved, 4) <
+          0.5 * jkGrouped);  // measured 0.15 px
     // Fewer than three groups: no estimate.
     std::vector<int> two(v.size());
     for (size_t i = 0; i < v.size(); ++i) two[i] = static_cast<int>(i % 2);
-    CHECK(groupJackknifeSigma(v, two, 2) == 0);
+    CHECK(groupJackknifeSigma(v, combineRvlVotes(v), two, 2) == 0);
 }
 
 TEST_CASE("r_vl cluster jackknife: one group holding the weight does not inflate it",
@@ -78,7 +79,7 @@ TEST_CASE("r_vl cluster jackknife: one group holding the weight does not inflate
     v.push_back({300.0, 0.05});
     g.push_back(0);
     const RvlConsensus c = combineRvlVotes(v);
-    const double jk = groupJackknifeSigma(v, g, 4);
+    const double jk = groupJackknifeSigma(v, combineRvlVotes(v), g, 4);
     CHECK(jk < 0.5);  // measured 0.21 px; the weak votes alone: 1.5 / sqrt(30) = 0.27 px
     CHECK(c.rvl == Approx(300).epsilon(1e-3));
 }

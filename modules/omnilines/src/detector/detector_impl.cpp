@@ -29,7 +29,8 @@ using namespace detection;
    lens's departure from the ideal model, which differs with elevation; the second the principal
     point's error, which pulls the lines of one side one way. */
 double sharedCauseSigma(const EdgeChains& chains, const std::vector<ChainLine>& lines,
-                        const std::vector<RvlVote>& votes, Point2d pp) {
+                        const std::vector<RvlVote>& votes, const RvlConsensus& consensus,
+                        Point2d pp) {
     const int kGroups = 4;
     const size_t n = lines.size();
     std::vector<double> radius(n, 0), azimuth(n, 0);
@@ -58,8 +59,8 @@ double sharedCauseSigma(const EdgeChains& chains, const std::vector<ChainLine>& 
     }
     // Each jackknife of four groups is itself uncertain by about 40 % (3 degrees of freedom);
     // their mean variance is steadier than either, and than their maximum.
-    const double byBand = groupJackknifeSigma(votes, band, kGroups);
-    const double byQuadrant = groupJackknifeSigma(votes, quadrant, kGroups);
+    const double byBand = groupJackknifeSigma(votes, consensus, band, kGroups);
+    const double byQuadrant = groupJackknifeSigma(votes, consensus, quadrant, kGroups);
     return std::sqrt(0.5 * (byBand * byBand + byQuadrant * byQuadrant));
 }
 
@@ -527,7 +528,8 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
     stage("votes");
     const RvlConsensus consensus = vote();
     result.rvlMedian = consensus.rvl;
-    result.rvlSigma = std::max(consensus.sigma, sharedCauseSigma(chains_, stage1_, votes, pp));
+    result.rvlSigma =
+        std::max(consensus.sigma, sharedCauseSigma(chains_, stage1_, votes, consensus, pp));
     const double Rmed = consensus.rvl;
 
     // Stage 6: joint refinement over the line-images that agree with the consensus, at most

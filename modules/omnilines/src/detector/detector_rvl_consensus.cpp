@@ -146,10 +146,9 @@ RvlConsensus combineRvlVotes(const std::vector<RvlVote>& votes, double rejectZ) 
     return out;
 }
 
-double groupJackknifeSigma(const std::vector<RvlVote>& votes, const std::vector<int>& group,
-                           int groups, double rejectZ) {
-    CV_Assert(votes.size() == group.size() && groups > 0);
-    const RvlConsensus full = combineRvlVotes(votes, rejectZ);
+double groupJackknifeSigma(const std::vector<RvlVote>& votes, const RvlConsensus& full,
+                           const std::vector<int>& group, int groups, double rejectZ) {
+    CV_Assert(votes.size() == group.size() && votes.size() == full.inlier.size() && groups > 0);
     if (!std::isfinite(full.sigma)) return 0;
     // Each group's share h_g of the consensus's weight (inliers, 1 / (s_i^2 + tau^2) in log).
     const double tauRel = full.tau / full.rvl;

@@ -66,9 +66,10 @@ divided by their number says. With the votes grouped by such a shared cause (@p 
 the weight, and Var R = sum_g h_g^2 Var R_g; so with the groups as clusters,
 sigma^2 = G / (G - 1) sum_g (1 - h_g)^2 (R_(-g) - R)^2 over the G groups with votes (the
 cluster-robust variance, with its small-sample factor). Unlike the plain jackknife it does not
-blow up when one group holds most of the weight. 0 with fewer than 3 groups. */
-double groupJackknifeSigma(const std::vector<RvlVote>& votes, const std::vector<int>& group,
-                           int groups, double rejectZ = 3.0);
+blow up when one group holds most of the weight. @p full is combineRvlVotes(@p votes,
+@p rejectZ), which the caller has already. 0 with fewer than 3 groups. */
+double groupJackknifeSigma(const std::vector<RvlVote>& votes, const RvlConsensus& full,
+                           const std::vector<int>& group, int groups, double rejectZ = 3.0);
 
 }  // namespace detection
 }  // namespace omnilines
