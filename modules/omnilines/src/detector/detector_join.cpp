@@ -32,6 +32,7 @@ const double kPrecheckShare = 0.5, kPrecheckFactor = 4.0;
 const double kRmsFactor = 1.25, kRmsOffsetPx = 0.05;
 
 struct Piece {
+    PointRays raysAtR0;   //!< the piece's rays at the provisional r_vl (every seed's precheck)
     Vec3d normalAtR0;     //!< normal at the provisional r_vl
     double start, width;  //!< arc on the great circle of normalAtR0 (radians)
     int group = -1;
@@ -89,11 +90,12 @@ void joinPieces(const EdgeChains& chains, const ModelEval& model, double R0, dou
     std::vector<Piece> pieces(lines.size());
     std::vector<double> ownRms(lines.size());
     for (size_t i = 0; i < lines.size(); ++i) {
-        computeRays(model, R0, x, y, lines[i].inliers, pp, rays);
+        PointRays& atR0 = pieces[i].raysAtR0;
+        computeRays(model, R0, x, y, lines[i].inliers, pp, atR0);
         Vec3d n = lines[i].normal;
-        if (!fitNormal(rays, 2, n)) n = lines[i].normal;
+        if (!fitNormal(atR0, 2, n)) n = lines[i].normal;
         pieces[i].normalAtR0 = n;
-        coveredArc(rays, n, pieces[i].start, pieces[i].width);
+        coveredArc(atR0, n, pieces[i].start, pieces[i].width);
         computeRays(model, lines[i].rvl, x, y, lines[i].inliers, pp, rays);
         ownRms[i] = rmsResidual(rays, lines[i].normal);
     }
@@ -125,9 +127,8 @@ void joinPieces(const EdgeChains& chains, const ModelEval& model, double R0, dou
             }
             if (!near || beside || !close) continue;
             // A cheap look first: most candidates miss the seed's curve at R0 by far.
-            computeRays(model, R0, x, y, lines[t].inliers, pp, rays);
-            if (fitShare(rays, pieces[s].normalAtR0, kPrecheckFactor * params.thresholdPx) <
-                kPrecheckShare)
+            if (fitShare(pieces[t].raysAtR0, pieces[s].normalAtR0,
+                         kPrecheckFactor * params.thresholdPx) < kPrecheckShare)
                 continue;
             // The union with its own r_vl and normal; every member must still fit it.
             std::vector<int> pts = joined.inliers;

@@ -134,6 +134,17 @@ bool fitNormal(const PointRays& rays, int iterations, Vec3d& normal) {
     return true;
 }
 
+namespace {
+//! The coarse search of fitLineRvl() uses every other point while at least this many remain.
+const size_t kMinCoarsePoints = 16;
+//! Tolerances of fitLineRvl()'s searches, relative to log R (about 6 for R of some hundred
+//! pixels): the coarse one to about 0.3 % of R, inside the fine search's +-2 %; the fine one to
+//! about 1e-5 of R, far below the r_vl uncertainty of any line-image (1e-3 and more) and within
+//! the 2e-5 of the exact-recovery test (test_detector_stages.cpp).
+const double kCoarseTolerance = 5e-4;
+const double kFineTolerance = 2e-6;
+}  // namespace
+
 double fitLineRvl(const ModelEval& model, const float* x, const float* y,
                   const std::vector<int>& idx, Point2d pp, double lo, double hi, Vec3d& normal,
                   int maxPoints, const ScalarMinimiser* minimiser) {
@@ -149,11 +160,17 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
     if (std::isfinite(perUnit) && model.ops->scalesWithRvl)
         lo = std::max(lo, maxR / perUnit * (1 + 1e-6));
     if (!(hi > lo)) return std::max(lo, hi);
+    // The first search only has to find the basin that the second one polishes within 2 %:
+    // every other point of the subsample is enough for it.
+    std::vector<int> coarse;
+    for (size_t i = 0; i < sub.size(); i += sub.size() >= 2 * kMinCoarsePoints ? 2 : 1)
+        coarse.push_back(sub[i]);
     PointRays rays;
     Vec3d n = normal;
+    const std::vector<int>* points = &coarse;
     // The residual of the best plane at R: the smallest eigenvalue of the weighted scatter.
     auto cost = [&](double logR) {
-        computeRays(model, std::exp(logR), x, y, sub, pp, rays);
+        computeRays(model, std::exp(logR), x, y, *points, pp, rays);
         for (unsigned char v : rays.valid)
             if (!v) return std::numeric_limits<double>::infinity();
         Eigen::Matrix3d M;
@@ -162,27 +179,29 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
         return smallestEigen(M, v);
     };
     // Why Brent's search and not NLopt's (already a dependency): measured by
-    // `build/bench/bench_line_rvl_search --images 4` on the 684 line-images of 24 rendered
+    // `build/bench/bench_line_rvl_search --images 4` on the 680 line-images of 24 rendered
     // corridor images (every model), each refitted as detector_impl.cpp refits a line's own r_vl.
-    // NLopt's bounded local optimisers find the same r_vl to a median 2e-6 (relative) and fit as
-    // many lines better as worse (BOBYQA: 99 better, 101 worse by more than 1e-6 in RMS), but
-    // need more cost evaluations (each one a computeRays() and a scatter of up to 256 points) and
-    // now and then stop in another minimum: BOBYQA 26.6 evaluations and 146 us a call, largest
-    // r_vl difference 0.28 %; COBYLA 47.5 and 239 us, 17 %; Sbplx 66.6 and 315 us, 22 %; against
-    // Brent's 18.2 evaluations and 97 us. This search runs several times per line-image in every
-    // detection (RANSAC, joining, the curved-contour test, the per-line r_vl): 1.5x slower and
-    // moved results for no gain in accuracy keep it.
+    // NLopt's bounded local optimisers find the same r_vl to a median 3e-6 (relative) and fit
+    // about as many lines better as worse (BOBYQA: 156 better, 127 worse by more than 1e-6 in
+    // RMS), but need more cost evaluations (each one a computeRays() and a scatter of up to 256
+    // points) and now and then stop in another minimum: BOBYQA 25.5 evaluations and 111 us a
+    // call, largest r_vl difference 0.47 %; COBYLA 43.6 and 183 us, 17 %; Sbplx 53.2 and 208 us,
+    // 22 %; against Brent's 16.7 evaluations and 69 us (18.3 and 94 us before the coarse search
+    // used half the points and looser tolerances). This search runs several times per line-image
+    // in every detection (RANSAC, joining, the curved-contour test, the per-line r_vl): slower
+    // and moved results for no gain in accuracy keep it.
     auto search = [&](double a, double b, double tol) {
         return minimiser ? (*minimiser)(cost, a, b, tol) : brentMinimum(cost, a, b, tol);
     };
     // The weights of the scatter come from the normal: a second search with the normal of the
     // first one's minimum, in a narrower interval, removes the bias of a poor starting normal.
-    double R = std::exp(search(std::log(lo), std::log(hi), 1e-4));
+    double R = std::exp(search(std::log(lo), std::log(hi), kCoarseTolerance));
+    points = &sub;
     computeRays(model, R, x, y, sub, pp, rays);
     if (!fitNormal(rays, 2, n)) return R;
     const double lo2 = std::max(lo, R / 1.02), hi2 = std::min(hi, R * 1.02);
     if (hi2 > lo2) {
-        R = std::exp(search(std::log(lo2), std::log(hi2), 1e-6));
+        R = std::exp(search(std::log(lo2), std::log(hi2), kFineTolerance));
         computeRays(model, R, x, y, sub, pp, rays);
         fitNormal(rays, 2, n);
     }
