@@ -122,3 +122,33 @@ TEST_CASE("omnicalib video: missing or non-video input exits 2 and writes nothin
         CHECK_FALSE(pathExists(dir + "/out.csv"));
     }
 }
+
+TEST_CASE("omnicalib video: the same rows for every --threads", "[cli][video]") {
+    if (omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
+    const std::string dir = scratchDir("video_threads");
+    // 14 frames: the r_vl prior and the cached valid area come from 8 frames back
+    // (VideoSequence::kFrameLag), so the last frames run with both; frame 3 is unreadable and
+    // passes through the frames in flight as a row of its own.
+    const auto sim = runOmnicalib({"simulate", "sequence", "--model", "equiangular", "--size",
+                                   "640x480", "--frames", "14", "--seed", "6", "-o", dir});
+    REQUIRE(sim.exitCode == 0);
+    writeFile(dir + "/frames/0003.png", "not a png");
+    std::vector<std::string> outputs;
+    for (const char* threads : {"1", "2", "3"}) {
+        const std::string csv = dir + "/t" + threads + ".csv";
+        const auto r = runOmnicalib({"video", dir + "/frames/%04d.png", "--model", "equiangular",
+                                     "--threads", threads, "-o", csv},
+                                    300);
+        INFO(r.err);
+        REQUIRE(r.exitCode == 0);
+        std::ifstream in(csv);
+        outputs.emplace_back((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+    }
+    const auto rows = readCsv(dir + "/t1.csv");
+    REQUIRE(rows.size() == 15u);
+    CHECK(rows[4][3] == "unreadable");
+    CHECK(rows[14][3] == "ok");
+    CHECK(outputs[1] == outputs[0]);
+    CHECK(outputs[2] == outputs[0]);
+}

@@ -256,7 +256,7 @@ TEST_CASE("valid area: dark surround, camera reflection, user mask, dark corners
     CHECK(valid.at<uchar>(10, 10) == 255);
 }
 
-TEST_CASE("fitNormal and fitLineRvl recover exact line-images", "[detector]") {
+TEST_CASE("fitNormal, fitLineRvl and fitLineRvlNear recover exact line-images", "[detector]") {
     const cv::Point2d pp(400.5, 300.25);
     for (int type = 1; type < CAMERA_MODEL_COUNT; ++type) {
         const double R = 380;
@@ -284,6 +284,17 @@ TEST_CASE("fitNormal and fitLineRvl recover exact line-images", "[detector]") {
         const double Rfit = fitLineRvl(m, x.data(), y.data(), idx, pp, R / 1.3, R * 1.25, start);
         CHECK(Rfit == Approx(R).epsilon(2e-5));
         CHECK(cv::norm(start - n) < 1e-4);
+        // From a seed: 10 % off (inside the seed's window), 40 % off (its window misses R, the
+        // whole search runs), and with the window cut by [lo, hi].
+        for (double seed : {1.1 * R, 0.6 * R, 1.3 * R}) {
+            INFO("seed " << seed);
+            cv::Vec3d fromSeed = cv::normalize(n + cv::Vec3d(0.01, 0, 0));
+            const double lo = seed == 1.3 * R ? R / 1.1 : R / 2, hi = 1.4 * R;
+            const double Rnear =
+                fitLineRvlNear(m, x.data(), y.data(), idx, pp, seed, lo, hi, fromSeed);
+            CHECK(Rnear == Approx(R).epsilon(2e-5));
+            CHECK(cv::norm(fromSeed - n) < 1e-4);
+        }
     }
 }
 

@@ -2,7 +2,9 @@
 // omnicalib video: per-frame line-images and r_vl over a video or an image sequence [BC §6.2].
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <fstream>
+#include <future>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines.hpp>
@@ -17,150 +19,13 @@
 #include "output_files.hpp"
 #include "progress.hpp"
 #include "rvl_sequence.hpp"
+#include "video_sequence.hpp"
 
 namespace omnicalib {
 namespace {
 
 using cv::omnilines::DetectionResult;
 using cv::omnilines::LineImageDetector;
-
-struct VideoOptions {
-    std::string input;
-    std::string model;
-    std::string principalPoint;
-    std::string mask;
-    bool invertMask = false;
-    double hyperFocal = 0;
-    std::string solver = "3pt";
-    int threads = 2;
-    int seed = 1;
-    std::string output;
-    std::string summary;
-    std::string overlayVideo;
-    bool noPrior = false;
-};
-
-//! What one frame produced.
-struct FrameRow {
-    long index = 0;
-    double rvl = 0;
-    int lines = 0;
-    const char* status = "unreadable";
-    bool pointKnown = false;  //!< the principal point was decided when this frame was processed
-};
-
-/** Detection over the frames, with the reuse across frames of the issue: one detector (its
-    buffers), the valid area of the first good frame, and the r_vl prior of RvlHistory. The
-    principal point is given, or estimated once, in the first frame with line-images
-    (estimatePrincipalPoint(), as detect does), and then fixed for the whole sequence: estimating
-    it in every frame would cost several detections per frame. */
-class SequenceRunner {
-  public:
-    SequenceRunner(const VideoOptions& o, int model, const cv::Mat& userMask)
-        : opts_(o), model_(model), userMask_(userMask) {
-        params_.solver = parseSolver(o.solver);
-        params_.hyperFocal = o.hyperFocal;
-        params_.seed = o.seed;
-        detector_ = LineImageDetector::create(params_);
-        if (!o.principalPoint.empty()) {
-            point_.principalPoint = point_.start =
-                parsePoint(o.principalPoint, "--principal-point");
-            point_.status = cv::omnilines::PRINCIPAL_POINT_GIVEN;
-            pointFrame_ = 0;
-        }
-    }
-
-    FrameRow process(const Frame& frame, DetectionResult& result) {
-        FrameRow row;
-        row.index = frame.index;
-        if (frame.image.empty()) return row;
-        const cv::Size size = frame.image.size();
-        if (pointFrame_ >= 0 && !pointInside(size)) {
-            if (!firstSize_.empty()) return row;  // a frame of another size: cannot be processed
-            badInput("--principal-point lies outside the " + std::to_string(size.width) + "x" +
-                     std::to_string(size.height) + " frames");
-        }
-        if (firstSize_.empty()) firstSize_ = size;
-        cv::Mat mask;
-        if (!userMask_.empty()) {
-            if (userMask_.size() != size) {
-                if (size == firstSize_) badInput("--mask is not of the frames' size");
-                return row;
-            }
-            mask = userMask_;
-        } else if (!cachedArea_.empty() && cachedArea_.size() == size) {
-            mask = cachedArea_;
-        }
-        // A given mask's polarity is decided from the image (or by --invert-mask); the valid
-        // area cached from an earlier frame is the detector's own, non-zero = valid.
-        params_.maskPolarity = mask.empty() || !userMask_.empty()
-                                   ? maskPolarityOption(opts_.invertMask)
-                                   : cv::omnilines::MASK_NONZERO_IS_VALID;
-        if (pointFrame_ < 0) {
-            // Not decided yet: this frame's detection is the estimate's.
-            detector_->setParams(params_);
-            cv::omnilines::PrincipalPointEstimate estimate;
-            cv::omnilines::estimatePrincipalPoint(detector_, frame.image, model_, result, estimate,
-                                                  mask);
-            if (result.found()) {
-                point_ = estimate;
-                pointFrame_ = frame.index;
-            }
-        } else {
-            double lo = 0, hi = 0;
-            const bool usePrior = !opts_.noPrior && history_.prior(lo, hi);
-            detectWith(frame.image, mask, usePrior ? lo : 0, usePrior ? hi : 0, result);
-            // A frame that the prior starved is tried once more without it, so that a change of
-            // camera, or a prior made by a bad run of frames, is not carried on forever.
-            if (usePrior && (!result.found() || result.lines.size() < 3))
-                detectWith(frame.image, mask, 0, 0, result);
-        }
-        row.pointKnown = pointFrame_ >= 0;
-        if (!result.found()) {
-            row.status = "no_lines";
-            return row;
-        }
-        row.status = "ok";
-        row.rvl = result.rvl;
-        row.lines = static_cast<int>(result.lines.size());
-        history_.add(result.rvl);
-        if (userMask_.empty() && cachedArea_.empty() && result.lines.size() >= 3)
-            detector_->getValidArea(cachedArea_);
-        return row;
-    }
-
-    //! The principal point used, and how it was obtained (valid once a frame decided it).
-    const cv::omnilines::PrincipalPointEstimate& principalPoint() const { return point_; }
-    //! The frame the point was estimated in (0 when given), -1 while undecided.
-    long principalPointFrame() const { return pointFrame_; }
-
-  private:
-    bool pointInside(cv::Size size) const {
-        const cv::Point2d& pp = point_.principalPoint;
-        return pp.x >= 0 && pp.y >= 0 && pp.x < size.width && pp.y < size.height;
-    }
-
-    void detectWith(const cv::Mat& image, const cv::Mat& mask, double lo, double hi,
-                    DetectionResult& result) {
-        LineImageDetector::Params p = params_;
-        p.rvlMin = lo;
-        p.rvlMax = hi;
-        detector_->setParams(p);
-        detector_->detect(image, model_, point_.principalPoint, result,
-                          mask.empty() ? cv::noArray() : cv::InputArray(mask));
-    }
-
-    const VideoOptions& opts_;
-    int model_;
-    cv::Mat userMask_;
-    cv::Mat cachedArea_;
-    cv::Size firstSize_;
-    LineImageDetector::Params params_;
-    cv::Ptr<LineImageDetector> detector_;
-    RvlHistory history_;
-    cv::omnilines::PrincipalPointEstimate point_;
-    long pointFrame_ = -1;
-};
 
 //! One CSV row: frame,r_vl,lines,status,u0,v0,principal_point_status.
 std::string csvRow(const FrameRow& row, const cv::omnilines::PrincipalPointEstimate& point) {
@@ -176,7 +41,7 @@ std::string csvRow(const FrameRow& row, const cv::omnilines::PrincipalPointEstim
 }
 
 void writeSummary(OutputFiles& outputs, const std::string& path, const VideoOptions& o,
-                  const std::vector<FrameRow>& rows, const SequenceRunner& runner, double seconds,
+                  const std::vector<FrameRow>& rows, const VideoSequence& runner, double seconds,
                   double decodeSeconds) {
     std::vector<double> rvls;
     int ok = 0, none = 0, unreadable = 0;
@@ -234,7 +99,7 @@ void run(const VideoOptions& o) {
     cv::setNumThreads(o.threads);
 
     FrameSource source(o.input);
-    SequenceRunner runner(o, model, mask);
+    VideoSequence sequence(o, model, mask);
     // Declared before the streams: on an exception they close first, then the temporaries go.
     OutputFiles outputs;
     const std::string csvTmp = outputs.reserve(o.output);
@@ -245,16 +110,16 @@ void run(const VideoOptions& o) {
     std::vector<FrameRow> rows;
     Progress progress("video", source.expectedFrames() > 0 ? source.expectedFrames() : 0);
     const int64 start = cv::getTickCount();
-    Frame frame;
-    DetectionResult result;
-    while (source.next(frame)) {
-        const FrameRow row = runner.process(frame, result);
-        rows.push_back(row);
-        csv << csvRow(row, runner.principalPoint());
+    // The rows, the overlay and the progress of one finished frame, in input order.
+    auto emit = [&](const Frame& frame, const FrameOutcome& out) {
+        sequence.complete(out);
+        rows.push_back(out.row);
+        csv << csvRow(out.row, sequence.principalPoint());
         if (!o.overlayVideo.empty() && !frame.image.empty()) {
             cv::Mat canvas;
             cv::cvtColor(frame.image, canvas, cv::COLOR_GRAY2BGR);
-            if (std::string(row.status) == "ok") cv::omnilines::drawDetection(canvas, result);
+            if (std::string(out.row.status) == "ok")
+                cv::omnilines::drawDetection(canvas, out.result);
             if (!writer.isOpened()) {
                 writer.open(outputs.reserve(o.overlayVideo),
                             cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25, canvas.size());
@@ -265,7 +130,56 @@ void run(const VideoOptions& o) {
             writer.write(canvas);
         }
         progress.update(static_cast<long>(rows.size()));
+    };
+    // Frames in flight, oldest first. Once the principal point is decided, up to `workers`
+    // frames are detected at once, each on its own detector (two frames on two cores instead of
+    // one frame's parallel stages, which leave a core idle most of the time); what a frame
+    // takes from earlier frames comes from kFrameLag frames back, so the results are the same
+    // for every --threads.
+    struct InFlight {
+        long position;
+        Frame frame;
+        std::future<FrameOutcome> outcome;
+    };
+    std::deque<InFlight> inFlight;
+    const int workers = std::min(o.threads, VideoSequence::kFrameLag);
+    auto finishOldest = [&]() {
+        InFlight f = std::move(inFlight.front());
+        inFlight.pop_front();
+        emit(f.frame, f.outcome.get());
+    };
+    Frame frame;
+    for (long position = 0; source.next(frame); ++position) {
+        FrameOutcome rejected;
+        if (!sequence.admit(frame, rejected.row)) {
+            std::promise<FrameOutcome> ready;
+            ready.set_value(rejected);
+            inFlight.push_back(InFlight{position, frame, ready.get_future()});
+            continue;
+        }
+        if (!sequence.pointDecided()) {
+            // The estimate's frames, one at a time with every thread: the point is the state of
+            // every later frame.
+            while (!inFlight.empty()) finishOldest();
+            emit(frame, sequence.estimateFirst(frame));
+            continue;
+        }
+        while (
+            static_cast<int>(inFlight.size()) >= workers ||
+            (!inFlight.empty() && inFlight.front().position <= position - VideoSequence::kFrameLag))
+            finishOldest();
+        const FrameContext context = sequence.contextFor(position);
+        // Free: the frames in flight hold the other residues of the last `workers` positions.
+        cv::omnilines::LineImageDetector& detector =
+            sequence.detector(static_cast<int>(position % workers));
+        const Frame current = frame;
+        inFlight.push_back(
+            InFlight{position, current,
+                     std::async(std::launch::async, [&sequence, &detector, current, context]() {
+                         return sequence.detectFrame(current, context, detector);
+                     })});
     }
+    while (!inFlight.empty()) finishOldest();
     progress.finish();
     const double seconds = static_cast<double>(cv::getTickCount() - start) / cv::getTickFrequency();
     csv.close();
@@ -277,11 +191,11 @@ void run(const VideoOptions& o) {
                    " frames of '" + o.input + "'");
     if (!csv) couldNotDo("could not write '" + o.output + "'");
     if (!o.summary.empty())
-        writeSummary(outputs, o.summary, o, rows, runner, seconds, source.decodeSeconds());
+        writeSummary(outputs, o.summary, o, rows, sequence, seconds, source.decodeSeconds());
     outputs.commit();
     std::fprintf(stderr, "video: %zu frames in %.2f s (%.1f frames/s), principal point %s\n",
                  rows.size(), seconds, seconds > 0 ? rows.size() / seconds : 0.0,
-                 principalPointSummary(runner.principalPoint()).c_str());
+                 principalPointSummary(sequence.principalPoint()).c_str());
 }
 
 void setup(CLI::App& app) {
@@ -308,7 +222,9 @@ void setup(CLI::App& app) {
     sub->add_option("--solver", o->solver,
                     "minimal solver: 3pt, 2pt (first order) or 2pt2 (second order)")
         ->capture_default_str();
-    sub->add_option("--threads", o->threads, "worker threads for the detector")
+    sub->add_option("--threads", o->threads,
+                    "worker threads: up to 8 frames are detected at once, one per thread "
+                    "(the results do not depend on the number)")
         ->capture_default_str();
     sub->add_option("--seed", o->seed, "seed of the RANSAC generators")->capture_default_str();
     sub->add_option("-o,--output", o->output,

@@ -63,8 +63,8 @@ void markCurvedLines(const EdgeChains& chains, const ModelEval& model, double R,
             // not confirmed as a line.
             if (R > 0 && static_cast<int>(l.inliers.size()) < 2 * params.minInliers) {
                 Vec3d n = l.normal;
-                const double own = fitLineRvl(model, chains.x.data(), chains.y.data(), l.inliers,
-                                              pp, R / 1.5, R * 1.5, n, 96);
+                const double own = fitLineRvlNear(model, chains.x.data(), chains.y.data(),
+                                                  l.inliers, pp, R, R / 1.5, R * 1.5, n, 96);
                 if (std::abs(std::log(own / R)) > std::max(kShortRvlBand, 3 * rvlScatter))
                     l.verdict = CANDIDATE_CURVED;
             }
@@ -74,8 +74,8 @@ void markCurvedLines(const EdgeChains& chains, const ModelEval& model, double R,
         // lens. Then its own r_vl follows it, and lies within the scatter of the votes.
         if (R > 0 && rvlScatter > 0) {
             Vec3d n = l.normal;
-            const double own = fitLineRvl(model, chains.x.data(), chains.y.data(), l.inliers, pp,
-                                          R / 1.5, R * 1.5, n, 128);
+            const double own = fitLineRvlNear(model, chains.x.data(), chains.y.data(), l.inliers,
+                                              pp, R, R / 1.5, R * 1.5, n, 128);
             const bool inBand = std::abs(std::log(own / R)) <= 3 * rvlScatter;
             if (inBand && !misfitsLineImage(model, own, n, chains, l.inliers, pp,
                                             params.maxSystematicResidualPx))

@@ -309,8 +309,8 @@ void LineImageDetectorImpl::finishLines(const ModelEval& m, double R, Point2d pp
 
         d.extentDegrees = extentDegrees(rays, n);
         Vec3d own = n;
-        d.rvl = fitLineRvl(m, chains_.x.data(), chains_.y.data(), l.inliers, pp, R / 1.5, R * 1.5,
-                           own, 32);
+        d.rvl = fitLineRvlNear(m, chains_.x.data(), chains_.y.data(), l.inliers, pp, R, R / 1.5,
+                               R * 1.5, own, 32);
         d.normal = n[2] < 0 ? -n : n;
         for (int g : l.inliers) d.inliers.emplace_back(chains_.x[g], chains_.y[g]);
         result.lines.push_back(std::move(d));

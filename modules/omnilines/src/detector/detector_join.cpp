@@ -179,8 +179,9 @@ void joinPieces(const EdgeChains& chains, const ModelEval& model, double R0, dou
         }
         // The group's own r_vl, once, when joins at a fixed r_vl left it unrefined.
         if (ownRvlStale)
-            joined.rvl = fitLineRvl(model, x, y, joined.inliers, pp, std::max(rvlLo, R0 / 1.5),
-                                    std::min(rvlHi, R0 * 1.5), joined.normal, 128);
+            joined.rvl = fitLineRvlNear(model, x, y, joined.inliers, pp, joined.rvl,
+                                        std::max(rvlLo, R0 / 1.5), std::min(rvlHi, R0 * 1.5),
+                                        joined.normal, 128);
         out.push_back(std::move(joined));
     }
     lines.swap(out);

@@ -268,7 +268,7 @@ bool isCurvedContour(const ModelEval& m, double R, const EdgeChains& chains, Poi
     computeRays(m, R, chains.x.data(), chains.y.data(), all, pp, s.rays);
     if (!fitNormal(s.rays, 2, n)) return false;
     const double Rall =
-        fitLineRvl(m, chains.x.data(), chains.y.data(), all, pp, R / 1.5, R * 1.5, n, 96);
+        fitLineRvlNear(m, chains.x.data(), chains.y.data(), all, pp, R, R / 1.5, R * 1.5, n, 96);
     computeRays(m, Rall, chains.x.data(), chains.y.data(), ext, pp, s.rays);
     return fitShare(s.rays, n, 2 * thresholdPx) < 1 - kCurvedShare;
 }
@@ -453,8 +453,8 @@ class UncalibratedBody : public ParallelLoopBody {
             if (!acceptRun(b, params_, s, n)) break;
             ChainLine line;
             line.chain = c;
-            line.rvl = fitLineRvl(model_, chains_.x.data(), chains_.y.data(), s.run, pp_,
-                                  std::max(lo_, R / 1.2), std::min(hi_, R * 1.2), n, 64);
+            line.rvl = fitLineRvlNear(model_, chains_.x.data(), chains_.y.data(), s.run, pp_, R,
+                                      std::max(lo_, R / 1.2), std::min(hi_, R * 1.2), n, 64);
             line.normal = n;
             line.inliers = s.run;
             if (isConcentricPlane(n, params_.concentricTiltDegrees) ||

@@ -143,11 +143,23 @@ const size_t kMinCoarsePoints = 16;
 //! the 2e-5 of the exact-recovery test (test_detector_stages.cpp).
 const double kCoarseTolerance = 5e-4;
 const double kFineTolerance = 2e-6;
+//! The fine search's window about the coarse minimum, and about a seed (fitLineRvlNear()). The
+//! seed's is wider: a line's r_vl moves by up to 10-20 % when its inliers are reselected or its
+//! chain's continuation is added (measured on a rendered equiangular frame: 129 of 193 seeded
+//! searches end inside +-10 %, 187 inside +-20 %), and a search that ends on the window's edge
+//! costs the whole search again.
+const double kFineWindow = 1.02, kSeedWindow = 1.2;
+//! A fine search around a seed whose minimum lies this close (in log R) to an edge of its window
+//! has its minimum outside: the whole search runs instead.
+const double kWindowEdge = 1e-3;
 }  // namespace
 
-double fitLineRvl(const ModelEval& model, const float* x, const float* y,
-                  const std::vector<int>& idx, Point2d pp, double lo, double hi, Vec3d& normal,
-                  int maxPoints, const ScalarMinimiser* minimiser) {
+/** fitLineRvl() and fitLineRvlNear(): with @p seed > 0 the coarse search is skipped while the
+    fine one, around the seed, finds its minimum inside its window. */
+static double fitLineRvlFrom(const ModelEval& model, const float* x, const float* y,
+                             const std::vector<int>& idx, Point2d pp, double seed, double lo,
+                             double hi, Vec3d& normal, int maxPoints,
+                             const ScalarMinimiser* minimiser) {
     // At most maxPoints evenly spread points: enough for one r_vl.
     std::vector<int> sub;
     const size_t stride = std::max<size_t>(1, idx.size() / std::max(3, maxPoints));
@@ -193,20 +205,47 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
     auto search = [&](double a, double b, double tol) {
         return minimiser ? (*minimiser)(cost, a, b, tol) : brentMinimum(cost, a, b, tol);
     };
-    // The weights of the scatter come from the normal: a second search with the normal of the
-    // first one's minimum, in a narrower interval, removes the bias of a poor starting normal.
-    double R = std::exp(search(std::log(lo), std::log(hi), kCoarseTolerance));
-    points = &sub;
-    computeRays(model, R, x, y, sub, pp, rays);
-    if (!fitNormal(rays, 2, n)) return R;
-    const double lo2 = std::max(lo, R / 1.02), hi2 = std::min(hi, R * 1.02);
-    if (hi2 > lo2) {
-        R = std::exp(search(std::log(lo2), std::log(hi2), kFineTolerance));
+    // The fine search in R0 * [1 / window, window] with the weights of the normal at R0; false
+    // when its minimum lies on an edge of that window that is not one of [lo, hi] (the minimum
+    // is outside the window).
+    auto fine = [&](double R0, double window, double& R) {
+        R = R0;
+        points = &sub;
+        computeRays(model, R0, x, y, sub, pp, rays);
+        if (!fitNormal(rays, 2, n)) return true;
+        const double lo2 = std::max(lo, R0 / window), hi2 = std::min(hi, R0 * window);
+        if (!(hi2 > lo2)) return true;
+        const double u = search(std::log(lo2), std::log(hi2), kFineTolerance);
+        R = std::exp(u);
         computeRays(model, R, x, y, sub, pp, rays);
         fitNormal(rays, 2, n);
+        const double edge = kWindowEdge;
+        return !((lo2 > lo && u - std::log(lo2) < edge) || (hi2 < hi && std::log(hi2) - u < edge));
+    };
+    double R = 0;
+    if (seed > lo && seed < hi && fine(seed, kSeedWindow, R)) {
+        normal = n;
+        return R;
     }
+    n = normal;
+    points = &coarse;
+    // The weights of the scatter come from the normal: a second search with the normal of the
+    // first one's minimum, in a narrower interval, removes the bias of a poor starting normal.
+    fine(std::exp(search(std::log(lo), std::log(hi), kCoarseTolerance)), kFineWindow, R);
     normal = n;
     return R;
+}
+
+double fitLineRvl(const ModelEval& model, const float* x, const float* y,
+                  const std::vector<int>& idx, Point2d pp, double lo, double hi, Vec3d& normal,
+                  int maxPoints, const ScalarMinimiser* minimiser) {
+    return fitLineRvlFrom(model, x, y, idx, pp, 0, lo, hi, normal, maxPoints, minimiser);
+}
+
+double fitLineRvlNear(const ModelEval& model, const float* x, const float* y,
+                      const std::vector<int>& idx, Point2d pp, double seed, double lo, double hi,
+                      Vec3d& normal, int maxPoints) {
+    return fitLineRvlFrom(model, x, y, idx, pp, seed, lo, hi, normal, maxPoints, nullptr);
 }
 
 void greatCircleAngles(const PointRays& rays, const Vec3d& n, std::vector<double>& angles,

@@ -215,6 +215,14 @@ double fitLineRvl(const ModelEval& model, const float* x, const float* y,
                   const std::vector<int>& idx, Point2d principalPoint, double lo, double hi,
                   Vec3d& normal, int maxPoints = 256, const ScalarMinimiser* minimiser = nullptr);
 
+/** @brief fitLineRvl() for a line-image whose r_vl is known to be near @p seed (the line's own
+    r_vl before its inliers were reselected, or the calibration's): the fine search alone, over
+    seed * [1/1.2, 1.2] within [lo, hi], and the whole of fitLineRvl() when its minimum is not
+    inside that window. */
+double fitLineRvlNear(const ModelEval& model, const float* x, const float* y,
+                      const std::vector<int>& idx, Point2d principalPoint, double seed, double lo,
+                      double hi, Vec3d& normal, int maxPoints = 256);
+
 //! An orthonormal basis (e1, e2) of the plane orthogonal to the unit vector @p n: the local
 //! coordinates of a normal in the refinements.
 void basisOf(const Vec3d& n, Vec3d& e1, Vec3d& e2);
