@@ -16,7 +16,15 @@ mkdir -p "$root/doc/data" "$root/doc/figures"
 truth=$(awk '/^r_vl:/ {printf "%.2f", $2; exit}' "$work/seq/sequence.yaml")
 "$omnicalib" video "$work/seq/frames/%04d.png" --model equiangular --threads 2 \
     -o "$root/doc/data/video_frames.csv" --summary "$root/doc/data/video_summary.yaml"
-"$build/bench/bench_video" "$work/seq/frames/%04d.png" equiangular "$frames" | tee "$root/doc/data/video_bench.txt"
+# The same run on one thread: the frame-parallel speed-up of the run above (same rows).
+"$omnicalib" video "$work/seq/frames/%04d.png" --model equiangular --threads 1 \
+    -o "$work/frames_1thread.csv" --summary "$work/summary_1thread.yaml"
+cmp -s "$work/frames_1thread.csv" "$root/doc/data/video_frames.csv" || echo "video_experiment: rows differ between --threads 1 and 2" >&2
+{
+    awk '/^frames_per_second:/ {printf "omnicalib video --threads 2: %.1f frames/s\n", $2}' "$root/doc/data/video_summary.yaml"
+    awk '/^frames_per_second:/ {printf "omnicalib video --threads 1: %.1f frames/s\n", $2}' "$work/summary_1thread.yaml"
+    "$build/bench/bench_video" "$work/seq/frames/%04d.png" equiangular "$frames"
+} | tee "$root/doc/data/video_bench.txt"
 mean=$(awk '/^r_vl_mean:/ {print $2}' "$root/doc/data/video_summary.yaml")
 gnuplot <<GP
 set terminal pngcairo size 900,420 font "DejaVu Sans,11"
