@@ -147,11 +147,19 @@ void joinPieces(const EdgeChains& chains, const ModelEval& model, double R0, dou
                 computeRays(model, R, x, y, pts, pp, rays);
                 if (largestInnerGap(rays, n) > maxGap) return false;
                 if (rmsResidual(rays, n) > kRmsFactor * pooled + kRmsOffsetPx) return false;
+                // Each member's share within the threshold, from the union's rays (the
+                // members' points are among the sorted pts).
                 for (size_t k = 0; k <= members.size(); ++k) {
                     const std::vector<int>& own =
                         k < members.size() ? lines[members[k]].inliers : lines[t].inliers;
-                    computeRays(model, R, x, y, own, pp, rays);
-                    if (fitShare(rays, n, params.thresholdPx) < kFitShare) return false;
+                    int in = 0, valid = 0;
+                    for (int g : own) {
+                        const size_t i = std::lower_bound(pts.begin(), pts.end(), g) - pts.begin();
+                        if (!rays.valid[i]) continue;
+                        ++valid;
+                        in += approximateDistance(rays, i, n) < params.thresholdPx;
+                    }
+                    if ((valid ? double(in) / valid : 0) < kFitShare) return false;
                 }
                 return true;
             };

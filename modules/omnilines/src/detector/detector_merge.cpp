@@ -26,6 +26,7 @@ struct Piece {
     int chain;
     bool accepted;  // an already accepted line-image
     int group = -1;
+    PointRays rays;  // of the points at the calibration, computed once
 };
 
 void raysOf(const ModelEval& m, double R, const EdgeChains& chains, Point2d pp,
@@ -70,7 +71,8 @@ void mergePieces(const EdgeChains& chains, const ModelEval& m, double R, Point2d
     std::vector<unsigned char> used(chains.x.size(), 0);
     for (const ChainLine& l : lines) {
         for (int g : l.inliers) used[g] = 1;
-        pieces.push_back(Piece{l.inliers, l.normal, l.chain, true});
+        pieces.push_back(Piece{l.inliers, l.normal, l.chain, true, -1, PointRays()});
+        raysOf(m, R, chains, pp, l.inliers, pieces.back().rays);
     }
     PointRays rays;
     std::vector<int> run;
@@ -83,8 +85,9 @@ void mergePieces(const EdgeChains& chains, const ModelEval& m, double R, Point2d
             if (static_cast<int>(run.size()) >= minPiece) {
                 raysOf(m, R, chains, pp, run, rays);
                 Vec3d n(0, 0, 0);
-                if (fitNormal(rays, 2, n) && fitShare(rays, n, threshold) >= kFitShare)
-                    pieces.push_back(Piece{run, n, c, false});
+                if (fitNormal(rays, 2, n) && fitShare(rays, n, threshold) >= kFitShare) {
+                    pieces.push_back(Piece{run, n, c, false, -1, rays});
+                }
             }
             run.clear();
         }
@@ -105,15 +108,13 @@ void mergePieces(const EdgeChains& chains, const ModelEval& m, double R, Point2d
         std::vector<int> points = seed.points;
         Vec3d n = seed.normal;
         std::vector<Arc> arcs;
-        raysOf(m, R, chains, pp, seed.points, rays);
-        arcs.push_back(arcOf(rays, n));
+        arcs.push_back(arcOf(seed.rays, n));
         const double tolerance = 1.0 * models::kPi / 180;
         for (int t : order) {
             Piece& p = pieces[t];
             if (p.group >= 0 || !similar(n, p.normal)) continue;
-            raysOf(m, R, chains, pp, p.points, rays);
-            if (fitShare(rays, n, threshold) < kFitShare) continue;
-            const Arc arc = arcOf(rays, n);
+            if (fitShare(p.rays, n, threshold) < kFitShare) continue;
+            const Arc arc = arcOf(p.rays, n);
             bool beside = false;
             for (const Arc& a : arcs) beside = beside || overlaps(a, arc, tolerance);
             if (beside) continue;
@@ -125,12 +126,9 @@ void mergePieces(const EdgeChains& chains, const ModelEval& m, double R, Point2d
             Vec3d nj = n;
             if (!fitNormal(rays, 2, nj)) continue;
             bool allFit = true;
-            for (size_t k = 0; k <= members.size() && allFit; ++k) {
-                const std::vector<int>& pts =
-                    k < members.size() ? pieces[members[k]].points : p.points;
-                raysOf(m, R, chains, pp, pts, rays);
-                allFit = fitShare(rays, nj, threshold) >= kFitShare;
-            }
+            for (size_t k = 0; k <= members.size() && allFit; ++k)
+                allFit = fitShare(k < members.size() ? pieces[members[k]].rays : p.rays, nj,
+                                  threshold) >= kFitShare;
             if (!allFit) continue;
             p.group = seed.group;
             members.push_back(t);
