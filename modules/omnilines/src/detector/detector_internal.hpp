@@ -5,6 +5,7 @@
 #define OMNILINES_SRC_DETECTOR_INTERNAL_HPP
 
 #include <cstdint>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -84,9 +85,14 @@ bool isConcentricCircle(const EdgeChains& chains, int c, Point2d principalPoint,
     |90 deg - theta_0| from perpendicular to the axis). A real line-image running tangent to such
     a circle bends away from it by D (1 - cos dphi), D = r'(theta_0) |sin theta_0 cos theta_0|
     less the tolerance: tens of pixels on a real lens, so over 20 deg its spread is a few tenths
-    of a pixel, against the line-image fit's residual; the caller compares the two. */
+    of a pixel, against the line-image fit's residual; the caller compares the two.
+    @p below: a caller that only asks whether the spread is below this value gets, when the
+    spread about the principal point exceeds it by more than the tolerance, that lower bound of
+    the spread instead (moving the centre by t changes every distance by at most t); most
+    line-images are far from any circle about the point, and the bound spares the centre scan. */
 double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& idx,
-                              Point2d principalPoint, double tolerancePx, double minAngleRad);
+                              Point2d principalPoint, double tolerancePx, double minAngleRad,
+                              double below = std::numeric_limits<double>::infinity());
 
 //! kappa = size * angle covered about the principal point (radians) [BC §5].
 double chainKappa(const EdgeChains& chains, int c, Point2d principalPoint);

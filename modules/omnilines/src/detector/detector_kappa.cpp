@@ -77,7 +77,7 @@ static double radialSpread(const EdgeChains& chains, const std::vector<int>& idx
 }
 
 double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& idx, Point2d pp,
-                              double tolerancePx, double minAngleRad) {
+                              double tolerancePx, double minAngleRad, double below) {
     const double kUntested = std::numeric_limits<double>::infinity();
     const int n = static_cast<int>(idx.size());
     if (n < 8 || pointsKappa(chains, idx, pp) <= n * minAngleRad) return kUntested;
@@ -85,7 +85,7 @@ double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& 
     // with centre pp + d and radius rho is the least squares of r_i = rho + d.u_i (3 unknowns).
     Matx33d A = Matx33d::zeros();
     Vec3d rhs(0, 0, 0);
-    double sumR = 0;
+    double sumR = 0, sumR2 = 0;
     for (int i : idx) {
         const double dx = chains.x[i] - pp.x, dy = chains.y[i] - pp.y, r = std::hypot(dx, dy);
         if (!(r > 0)) return kUntested;
@@ -93,8 +93,13 @@ double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& 
         A += row * row.t();
         rhs += r * row;
         sumR += r;
+        sumR2 += r * r;
     }
-    const double tol = std::max(tolerancePx, 0.03 * sumR / n);
+    const double meanR = sumR / n, tol = std::max(tolerancePx, 0.03 * meanR);
+    // Every centre tried lies within tol of pp, so every spread is at least this (less a
+    // margin for the rounding of the sums).
+    const double bound = std::sqrt(std::max(0.0, sumR2 / n - meanR * meanR)) - tol - 1e-6 * meanR;
+    if (bound >= below) return bound;
     double best = kUntested;
     Vec3d sol;
     if (solve(A, rhs, sol, DECOMP_CHOLESKY) && std::hypot(sol[1], sol[2]) <= tol)

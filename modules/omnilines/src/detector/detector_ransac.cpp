@@ -195,7 +195,8 @@ void removeRun(Scratch& s) {
     pixel residual, at the rays s.chainRays of the chain starting at @p b, plus a floor). */
 bool fitsConcentricCircle(const EdgeChains& chains, Point2d pp, int b, const Vec3d& n,
                           double thresholdPx, Scratch& s) {
-    const double spread = concentricCircleSpread(chains, s.run, pp, 3.0, kConcentricArc);
+    const double spread =
+        concentricCircleSpread(chains, s.run, pp, 3.0, kConcentricArc, 0.5 * thresholdPx);
     if (!(spread < 0.5 * thresholdPx)) return false;
     double sum2 = 0;
     for (int idx : s.run) {
