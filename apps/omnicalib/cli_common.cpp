@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines.hpp>
@@ -158,6 +159,10 @@ cv::Mat readMaskFile(const std::string& path, cv::Size size, bool invert) {
     if (invert ? nonZero == static_cast<int>(mask.total()) : nonZero == 0)
         badInput("--mask '" + path + "' has no valid pixel");
     return mask;
+}
+
+void setWorkerThreads(int threads) {
+    cv::setNumThreads(std::max(1, std::min(threads, cv::getNumberOfCPUs())));
 }
 
 int maskPolarityOption(bool invert) {

@@ -83,6 +83,9 @@ cv::Mat readGrayImage(const std::string& path);
     says that its zero pixels are the valid ones (maskPolarityOption()). CliError naming the
     file when it is unreadable, not of @p size (unless @p size is empty) or has no valid pixel. */
 cv::Mat readMaskFile(const std::string& path, cv::Size size, bool invert);
+/** @brief cv::setNumThreads for --threads: at most the machine's cores, since more only make
+    OpenCV's TBB backend print a warning on every run (the detections do not depend on it). */
+void setWorkerThreads(int threads);
 //! LineImageDetector::Params::maskPolarity for --invert-mask (@p invert) or its absence.
 int maskPolarityOption(bool invert);
 /** @brief The stderr note when the detector took the zero pixels of a --mask as the valid ones

@@ -222,7 +222,7 @@ void run(const CalibrateImagesOptions& o) {
     dp.seed = o.seed;
     dp.maskPolarity = maskPolarityOption(o.invertMask);
     if (modelNeedsHyperFocal(model)) dp.hyperFocal = o.hyperFocal;
-    if (o.threads > 0) cv::setNumThreads(o.threads);
+    if (o.threads > 0) setWorkerThreads(o.threads);
 
     // The principal point: given, or estimated (as by detect) in the first image with
     // line-images, then refined jointly over all images.

@@ -113,7 +113,7 @@ void run(const DetectOptions& o) {
     if (!o.mask.empty()) mask = readMaskFile(o.mask, image.size(), o.invertMask);
     params.maskPolarity = maskPolarityOption(o.invertMask);
 
-    if (o.threads > 0) cv::setNumThreads(o.threads);
+    if (o.threads > 0) setWorkerThreads(o.threads);
     DetectionResult result;
     DetectionChoices choices;
     detectWithChoices(params, image, mask, model, o.principalPoint.empty() ? nullptr : &pp, result,

@@ -96,7 +96,7 @@ void run(const VideoOptions& o) {
     if (!o.overlayVideo.empty()) requireWritable(o.overlayVideo);
     cv::Mat mask;
     if (!o.mask.empty()) mask = readMaskFile(o.mask, cv::Size(), o.invertMask);
-    cv::setNumThreads(o.threads);
+    setWorkerThreads(o.threads);
 
     FrameSource source(o.input);
     VideoSequence sequence(o, model, mask);

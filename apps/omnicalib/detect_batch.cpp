@@ -273,7 +273,7 @@ void runDetectBatch(const DetectBatchOptions& o) {
     const std::vector<std::string> mine = shardOf(all, shardIndex, shardCount);
     std::vector<Row> rows(mine.size());
     for (size_t i = 0; i < mine.size(); ++i) rows[i].image = mine[i];
-    if (o.threads > 0) cv::setNumThreads(o.threads);
+    if (o.threads > 0) setWorkerThreads(o.threads);
     Progress progress("detect", static_cast<long>(rows.size()));
     std::atomic<size_t> next(0), done(0);
     std::mutex progressMutex;
