@@ -37,9 +37,9 @@ struct RealBound {
 // 3 % / 3 %, a range of 5 % and at most 1 image in 10: tighten towards them.
 const RealBound kBounds[] = {
     // camera        |error| %  range %  border  axis normal (images)
-    {"kaidan-omni",  3.0,       7.5,     17,     15},  // measured 1.8 %, 5.8 %, 17 / 17, 14 / 17
-    {"fisheye190",   9.5,       4.5,     7,      4},   // measured 8.4 %, 2.4 %, 6 / 8, 3 / 8
-    {"gopro-hd2",    1.5,       0,       0,      0},   // measured 0.5 %, one image, 0, 0
+    {"kaidan-omni",  3.0,       7.5,     17,     15},  // measured 1.8 %, 5.7 %, 17 / 17, 14 / 17
+    {"fisheye190",   9.5,       4.5,     7,      4},   // measured 8.4 %, 2.6 %, 6 / 8, 3 / 8
+    {"gopro-hd2",    1.5,       0,       0,      0},   // measured 0.7 %, one image, 0, 0
 };
 // clang-format on
 
