@@ -107,8 +107,9 @@ struct Scratch {
     std::vector<LineImageCandidate> solutions;
     std::vector<Candidate> candidates;         // the models of one RANSAC attempt
     std::vector<double> radius, alpha, slope;  // one vote's radii, alpha and k
-    PointRays chainRays;  // rays of the whole chain at the current r_vl, by position in chain
-    PointRays rays;       // rays of a subset (the run)
+    PointRays chainRays;   // rays of the whole chain at the current r_vl, by position in chain
+    PointRays rays;        // rays of a subset (the run)
+    PointRays sampleRays;  // rays of one minimal sample at a prior's bound
 };
 
 //! Flags the points within the threshold of the candidate (algebraic test [BC Fig 15]).
@@ -301,7 +302,8 @@ class UncalibratedEstimator {
           hi_(hi),
           b_(begin),
           s_(s),
-          k_(params.solver == SOLVER_3PT ? 3 : 2) {}
+          k_(params.solver == SOLVER_3PT ? 3 : 2),
+          hasPrior_(params.rvlMin > 0 || params.rvlMax > 0) {}
 
     int sampleSize() const { return k_; }
     int pointCount() const { return static_cast<int>(s_.remaining.size()); }
@@ -325,12 +327,23 @@ class UncalibratedEstimator {
                                              params_.solver == SOLVER_2PT_FIRST ? 1 : 2, s_.sample,
                                              s_.grads, &s_.solutions);
         for (const LineImageCandidate& sol : s_.solutions) {
-            if (!(sol.rvl >= lo_ && sol.rvl <= hi_)) continue;
-            const double nn = norm(sol.normal);
-            if (!(nn > 0) || !std::isfinite(nn)) continue;
             Candidate cand;
-            cand.R = sol.rvl;
-            cand.n = sol.normal / nn;
+            if (sol.rvl >= lo_ && sol.rvl <= hi_) {
+                const double nn = norm(sol.normal);
+                if (!(nn > 0) || !std::isfinite(nn)) continue;
+                cand.R = sol.rvl;
+                cand.n = sol.normal / nn;
+            } else {
+                // Outside a prior (Params::rvlMin/rvlMax): the sample's line-image at the
+                // prior's nearer bound. The r_vl of a minimal sample from a short or noisy run
+                // is often far off while the run does fit a line-image of the prior's range;
+                // dropping such samples leaves RANSAC without candidates, and its adaptive
+                // stop then runs every chain to the last attempt (a third of the frame rate of
+                // omnicalib video, measured). Without a prior the range is only a sanity bound.
+                if (!hasPrior_ || !(sol.rvl > 0) || !std::isfinite(sol.rvl)) continue;
+                cand.R = sol.rvl < lo_ ? lo_ : hi_;
+                if (!sampleNormalAt(cand.R, cx, cy, cand.n)) continue;
+            }
             cand.threshold =
                 dynamicThreshold(model_, cand.R, cand.n, cx, cy, k_, params_.thresholdPx);
             if (!(cand.threshold > 0) || !std::isfinite(cand.threshold)) continue;
@@ -343,6 +356,26 @@ class UncalibratedEstimator {
     }
 
   private:
+    //! The normal of the plane through the rays of the sample (centred cx, cy) at r_vl = R.
+    bool sampleNormalAt(double R, const double* cx, const double* cy, Vec3d& n) {
+        PointRays& rays = s_.sampleRays;
+        rays.resize(k_);
+        const double rMax = model_.maxRadius(R) * (1 - 1e-9);
+        for (int j = 0; j < k_; ++j) {
+            const double r = std::sqrt(cx[j] * cx[j] + cy[j] * cy[j]);
+            if (!(r < rMax)) return false;
+            double a, slope;
+            model_.alphaSlope(r, R, a, slope);
+            rays.ax[j] = cx[j];
+            rays.ay[j] = model_.sign * cy[j];
+            rays.az[j] = -a;
+            rays.k[j] = slope;
+            rays.valid[j] = std::isfinite(a) && std::isfinite(slope);
+        }
+        n = Vec3d(0, 0, 0);
+        return fitNormal(rays, 2, n);
+    }
+
     const ModelEval& model_;
     const EdgeChains& chains_;
     const LineImageDetector::Params& params_;
@@ -350,6 +383,7 @@ class UncalibratedEstimator {
     int b_;
     Scratch& s_;
     int k_;
+    bool hasPrior_;
 };
 
 /** The calibrated estimator: r_vl known, the plane through the rays of two points [BC eq 12],
