@@ -69,7 +69,7 @@ class VideoSequence {
   public:
     //! How many frames back the prior and the valid area come from (and at most this many
     //! frames run at once).
-    static const int kFrameLag = 8;
+    static constexpr int kFrameLag = 8;
 
     VideoSequence(const VideoOptions& o, int model, const cv::Mat& userMask);
 
