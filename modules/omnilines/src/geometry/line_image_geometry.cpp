@@ -12,20 +12,25 @@ namespace cv {
 namespace omnilines {
 namespace detection {
 
-ModelEval::ModelEval(int modelType, double f)
-    : ops(&models::modelOps(modelType)), type(modelType), hyperFocal(f) {
+ModelEval::ModelEval(int modelType, double f, const models::RadialDistortion& radial)
+    : ops(&models::modelOps(modelType)), type(modelType), hyperFocal(f), distortion(radial) {
     sign = ops->mirrorSign;
 }
 
 double ModelEval::maxRadius(double R) const {
-    const double r = ops->maxRadius(params(R));
+    const double r = distortion.active() ? models::distortedMaxRadius(*ops, params(R), distortion)
+                                         : ops->maxRadius(params(R));
     return std::isfinite(r) && r > 0 && r < 1e12 ? r : models::kInf;
 }
 
 double ModelEval::maxFitRadius(double R) const {
     const models::ModelParams p = params(R);
     const double theta = std::min(kMaxFitElevation, ops->maxElevation(p) - 10 * models::kPi / 180);
-    const double r = ops->radius(theta, p);
+    double r = ops->radius(theta, p);
+    if (distortion.active()) {
+        const double folded = distortion.foldRatio() * R, distorted = distortion.distort(r, R);
+        r = std::isfinite(distorted) ? std::min(distorted, folded) : folded;
+    }
     return std::isfinite(r) && r > 0 && r < 1e12 ? r : models::kInf;
 }
 
@@ -33,14 +38,20 @@ double ModelEval::maxFitRadius(double R) const {
 // alpha and its derivatives; alphaSlope skips alpha''.
 void ModelEval::alphaSlope(double r, double R, double& alpha, double& k) const {
     models::AlphaJet j;
-    ops->slope(r, params(R), j);
+    if (distortion.active())
+        models::distortedJet(*ops, params(R), distortion, r, false, j);
+    else
+        ops->slope(r, params(R), j);
     alpha = j.alpha;
     k = j.k;
 }
 
 void ModelEval::alphaDerivatives(double r, double R, double& alpha, double& d1, double& d2) const {
     models::AlphaJet j;
-    ops->jet(r, params(R), j);
+    if (distortion.active())
+        models::distortedJet(*ops, params(R), distortion, r, true, j);
+    else
+        ops->jet(r, params(R), j);
     alpha = j.alpha;
     d1 = j.d1;
     d2 = j.d2;
@@ -60,8 +71,18 @@ void computeRays(const ModelEval& model, double R, const float* x, const float* 
         rays.valid[i] = r < rMax * (1 - 1e-9);
         rays.az[i] = rays.valid[i] ? r : 0.0;
     }
-    model.ops->slopes(rays.az.data(), static_cast<int>(n), model.params(R), rays.az.data(),
-                      rays.k.data());
+    if (model.distortion.active()) {
+        for (size_t i = 0; i < n; ++i) {
+            models::AlphaJet j;
+            models::distortedJet(*model.ops, model.params(R), model.distortion, rays.az[i], false,
+                                 j);
+            rays.az[i] = j.alpha;
+            rays.k[i] = j.k;
+        }
+    } else {
+        model.ops->slopes(rays.az.data(), static_cast<int>(n), model.params(R), rays.az.data(),
+                          rays.k.data());
+    }
     for (size_t i = 0; i < n; ++i) {
         if (!rays.valid[i]) {
             rays.az[i] = rays.k[i] = 0;
@@ -334,6 +355,14 @@ void residualStructure(const PointRays& rays, const Vec3d& n, double& amplitude,
 
 void alphaAndRDerivatives(const ModelEval& m, double r, double R, AlphaTerms& t) {
     models::AlphaJet j;
+    if (m.distortion.active()) {
+        models::distortedJet(*m.ops, m.params(R), m.distortion, r, true, j);
+        t.alpha = j.alpha;
+        t.k = j.k;
+        models::distortedRvlDerivatives(*m.ops, m.params(R), m.distortion, r, j, &t.dAlphaDR,
+                                        &t.dkDR);
+        return;
+    }
     m.ops->jet(r, m.params(R), j);
     t.alpha = j.alpha;
     t.k = r > 1e-9 ? j.d1 / r : j.d2;  // alpha'(r) / r -> alpha''(0)

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "models/camera_models.hpp"
+#include "models/radial_distortion.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -36,15 +37,20 @@ namespace detection {
 //! Elevations (angle from the axis) beyond this are never fitted (ModelEval::maxFitRadius()).
 const double kMaxFitElevation = 140 * models::kPi / 180;
 
-//! A camera described by its model functions, for fast evaluation at many r_vl.
+/** A camera described by its model functions, for fast evaluation at many r_vl; with a radial
+    distortion (models/radial_distortion.hpp) every evaluator below takes the distorted alpha_d
+    of doc/derivations/radial-distortion.md, and without one (the default) the ideal model's
+    own functions, unchanged. */
 struct ModelEval {
     const models::ModelOps* ops = nullptr;
     int type = 0;
     double hyperFocal = 0;
     int sign = 1;  //!< mirror sign s
+    models::RadialDistortion distortion;
 
     ModelEval() {}
-    ModelEval(int modelType, double f);
+    ModelEval(int modelType, double f,
+              const models::RadialDistortion& radial = models::RadialDistortion());
     models::ModelParams params(double R) const { return models::ModelParams{R, hyperFocal}; }
     //! The largest radius inside the domain for r_vl = R (infinity where unbounded).
     double maxRadius(double R) const;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "models/camera_models.hpp"
+#include "models/radial_distortion.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -157,11 +158,24 @@ CameraModel CameraModel::fromNativeParameter(int type, double native, Point2d pr
 }
 
 CameraModel CameraModel::withRvl(double rvl) const {
-    return CameraModel(type_, rvl, principalPoint_, hyperFocal_);
+    return CameraModel(type_, rvl, principalPoint_, hyperFocal_).withDistortion(distortion_);
 }
 
 CameraModel CameraModel::withPrincipalPoint(Point2d principalPoint) const {
-    return CameraModel(type_, rvl_, principalPoint, hyperFocal_);
+    return CameraModel(type_, rvl_, principalPoint, hyperFocal_).withDistortion(distortion_);
+}
+
+CameraModel CameraModel::withDistortion(const std::vector<double>& terms) const {
+    const models::RadialDistortion radial(terms);  // validates
+    if (radial.active() && !models::modelOps(type_).hasRvl)
+        CV_Error(Error::StsBadArg, "radial distortion: a perspective camera has no r_vl to keep");
+    CameraModel out = *this;
+    out.distortion_ = radial.terms();
+    return out;
+}
+
+double CameraModel::undistortRadius(double r) const {
+    return models::RadialDistortion(distortion_).undistort(r, rvl_);
 }
 
 static models::ModelParams paramsOf(double rvl, double f) {
@@ -183,13 +197,25 @@ double CameraModel::xi() const {
     return models::modelOps(type_).xi(paramsOf(rvl_, hyperFocal_));
 }
 
+//! The distorted jet of the camera at r (only called with terms).
+static models::AlphaJet distortedJetOf(int type, double rvl, double f,
+                                       const std::vector<double>& terms, double r) {
+    models::AlphaJet j;
+    models::distortedJet(models::modelOps(type), paramsOf(rvl, f), models::RadialDistortion(terms),
+                         r, true, j);
+    return j;
+}
+
 double CameraModel::alpha(double r) const {
+    if (!distortion_.empty()) return distortedJetOf(type_, rvl_, hyperFocal_, distortion_, r).alpha;
     return models::modelOps(type_).alpha(r, paramsOf(rvl_, hyperFocal_));
 }
 double CameraModel::dAlpha(double r) const {
+    if (!distortion_.empty()) return distortedJetOf(type_, rvl_, hyperFocal_, distortion_, r).d1;
     return models::modelOps(type_).dAlpha(r, paramsOf(rvl_, hyperFocal_));
 }
 double CameraModel::d2Alpha(double r) const {
+    if (!distortion_.empty()) return distortedJetOf(type_, rvl_, hyperFocal_, distortion_, r).d2;
     return models::modelOps(type_).d2Alpha(r, paramsOf(rvl_, hyperFocal_));
 }
 
@@ -206,10 +232,21 @@ double CameraModel::K2() const {
 }
 
 double CameraModel::maxElevation() const {
-    return models::modelOps(type_).maxElevation(paramsOf(rvl_, hyperFocal_));
+    const models::ModelOps& m = models::modelOps(type_);
+    const double ideal = m.maxElevation(paramsOf(rvl_, hyperFocal_));
+    if (distortion_.empty()) return ideal;
+    // Beyond the fold of the warp the camera images nothing more.
+    const models::RadialDistortion radial(distortion_);
+    if (!std::isfinite(radial.foldRatio())) return ideal;
+    const double u = radial.undistort(radial.foldRatio() * rvl_, rvl_);
+    if (u >= m.maxRadius(paramsOf(rvl_, hyperFocal_))) return ideal;
+    return m.elevation(u, paramsOf(rvl_, hyperFocal_));
 }
 
 double CameraModel::maxRadius() const {
+    if (!distortion_.empty())
+        return models::distortedMaxRadius(models::modelOps(type_), paramsOf(rvl_, hyperFocal_),
+                                          models::RadialDistortion(distortion_));
     return models::modelOps(type_).maxRadius(paramsOf(rvl_, hyperFocal_));
 }
 
@@ -219,6 +256,17 @@ double CameraModel::elevationFromRadius(double r) const {
     if (!(r >= 0) || !std::isfinite(r)) return std::numeric_limits<double>::quiet_NaN();
     const models::ModelOps& m = models::modelOps(type_);
     const models::ModelParams p = paramsOf(rvl_, hyperFocal_);
+    if (!distortion_.empty()) {
+        // The ideal model's elevation at r_u(r), inside the distorted domain.
+        const double rmax = maxRadius();
+        if (r > rmax || (!m.radiusIsClosed && r == rmax))
+            return std::numeric_limits<double>::quiet_NaN();
+        const double u = undistortRadius(r);
+        const double umax = m.maxRadius(p);
+        if (u > umax || (!m.radiusIsClosed && u == umax))
+            return std::numeric_limits<double>::quiet_NaN();
+        return m.elevation(u, p);
+    }
     const double rmax = m.maxRadius(p);
     if (r > rmax || (!m.radiusIsClosed && r == rmax))
         return std::numeric_limits<double>::quiet_NaN();
@@ -231,6 +279,8 @@ double CameraModel::radiusFromElevation(double phi) const {
     const double pmax = m.maxElevation(p);
     if (!(phi >= 0) || phi > pmax || (!m.radiusIsClosed && phi == pmax))
         return std::numeric_limits<double>::quiet_NaN();
+    if (!distortion_.empty())
+        return models::RadialDistortion(distortion_).distort(m.radius(phi, p), rvl_);
     return m.radius(phi, p);
 }
 
@@ -273,6 +323,7 @@ void CameraModel::write(FileStorage& fs) const {
         fs << "r_vl" << rvl_;
     fs << "principal_point" << std::vector<double>{principalPoint_.x, principalPoint_.y};
     if (m.hasRvl && m.needsFocal) fs << "hyper_focal" << hyperFocal_;
+    if (!distortion_.empty()) fs << "distortion" << distortion_;
 }
 
 void CameraModel::read(const FileNode& node) {
@@ -299,6 +350,18 @@ void CameraModel::read(const FileNode& node) {
     } else {
         const double f = m.needsFocal ? number("hyper_focal") : 0.0;
         *this = CameraModel(type, number("r_vl"), Point2d(pp[0], pp[1]), f);
+    }
+    const FileNode distortionNode = node["distortion"];
+    if (!distortionNode.empty()) {
+        if (!distortionNode.isSeq())
+            CV_Error(Error::StsParseError, "camera model: 'distortion' must be a list [d1, ...]");
+        std::vector<double> terms;
+        for (const FileNode& t : distortionNode) {
+            if (!t.isReal() && !t.isInt())
+                CV_Error(Error::StsParseError, "camera model: non-numeric 'distortion' term");
+            terms.push_back(static_cast<double>(t));
+        }
+        *this = withDistortion(terms);
     }
 }
 

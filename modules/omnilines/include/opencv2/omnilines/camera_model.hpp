@@ -79,6 +79,13 @@ azimuth, (x, y) = r (cos theta, sin theta); catadioptric models mirror it,
 All models share alpha(r) = -r cot(phi(r)) @cite BermudezCameo2015 eq. 5, so that a ray through
 pixel (x, y) is proportional to (x, s y, -alpha(r)) and a plane with normal n images to the
 line-image n_x x + s n_y y - n_z alpha(r) = 0 (eq. 6).
+
+A camera may carry a radial distortion on top of its model (withDistortion()): the pixel at
+radius r sees the ray the ideal model sees at r_u(r) = r (1 + sum_i d_i ((r / r_vl)^(2 i) - 1)),
+a warp that keeps the circle r = r_vl, so that r_vl stays the 90 deg radius of the profile
+(doc/derivations/radial-distortion.md). alpha(), the elevation, the pixel-ray maps and every
+consumer of the camera then use the distorted profile; with no terms (the default) the camera
+is the ideal model, exactly.
 */
 class CV_EXPORTS_W_SIMPLE CameraModel {
   public:
@@ -116,6 +123,14 @@ class CV_EXPORTS_W_SIMPLE CameraModel {
     CV_WRAP CameraModel withRvl(double rvl) const;
     //! A copy with another principal point.
     CV_WRAP CameraModel withPrincipalPoint(Point2d principalPoint) const;
+    /** @brief A copy with the radial distortion terms d_1..d_N (N <= 3; empty: the ideal model).
+        @throws cv::Exception (StsBadArg) for more than 3 terms, a term that is not finite, terms
+        with 1 - sum d_i <= 0.05 (the image folds at its centre), or a perspective camera. */
+    CV_WRAP CameraModel withDistortion(const std::vector<double>& terms) const;
+    //! The radial distortion terms d_1..d_N (empty for the ideal model).
+    CV_WRAP std::vector<double> distortion() const { return distortion_; }
+    //! r_u(r): the radius at which the ideal model sees what this camera sees at @p r.
+    CV_WRAP double undistortRadius(double r) const;
 
     /** @brief The model's own parameter: f of @cite BermudezCameo2015 Table 1 for the fisheyes
         (equisolid: r = 2 f sin(phi/2), so r_vl = sqrt(2) f), f p = r_vl / 2 for para, the focal
@@ -151,7 +166,8 @@ class CV_EXPORTS_W_SIMPLE CameraModel {
         @return false if the ray is outside the field of view of the model. */
     CV_WRAP bool rayToPixel(const Vec3d& ray, CV_OUT Point2d& pixel) const;
 
-    //! Writes the model as a FileStorage map body (model, r_vl, principal_point, hyper_focal).
+    //! Writes the model as a FileStorage map body (model, r_vl, principal_point, hyper_focal,
+    //! and distortion when there are terms).
     void write(FileStorage& fs) const;
     //! Reads what write() wrote; throws cv::Exception on missing or invalid fields.
     void read(const FileNode& node);
@@ -161,6 +177,7 @@ class CV_EXPORTS_W_SIMPLE CameraModel {
     double rvl_;
     Point2d principalPoint_;
     double hyperFocal_;
+    std::vector<double> distortion_;
 };
 
 //! @}
