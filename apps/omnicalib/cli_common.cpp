@@ -37,6 +37,23 @@ cv::Point2d parsePoint(const std::string& text, const std::string& what) {
     return cv::Point2d(u, v);
 }
 
+std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
+    std::vector<double> out;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t comma = text.find(',', start);
+        const std::string item =
+            text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        double value = 0;
+        if (!parseDouble(item, value))
+            badInput(what + " must be finite numbers separated by commas (got '" + text + "')");
+        out.push_back(value);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
 cv::Size parseSize(const std::string& text, const std::string& what) {
     const size_t x = text.find('x');
     double w = 0, h = 0;

@@ -37,6 +37,8 @@ class CliError : public std::runtime_error {
 
 //! Parses "U,V" into a finite point; throws CliError(EXIT_BAD_INPUT) naming @p what.
 cv::Point2d parsePoint(const std::string& text, const std::string& what);
+//! "A,B,C": finite numbers separated by commas; badInput() naming @p what otherwise.
+std::vector<double> parseNumberList(const std::string& text, const std::string& what);
 //! Parses "WxH" into a positive size.
 cv::Size parseSize(const std::string& text, const std::string& what);
 //! Checks that @p value is finite and inside [lo, hi]; throws CliError naming @p what.

@@ -27,6 +27,10 @@ void addSimCameraOptions(CLI::App* sub, SimCameraOptions& o) {
     sub->add_option("--size", o.size, "image size WxH")->capture_default_str();
     sub->add_option("--principal-point", o.principalPoint,
                     "principal point U,V in pixels (default: the image centre W/2,H/2)");
+    sub->add_option("--distortion", o.distortion,
+                    "radial distortion terms D1,D2,... (at most 3) on top of the model: the pixel "
+                    "at radius r sees what the ideal model sees at r (1 + sum Di ((r/r_vl)^2i - "
+                    "1)), doc/derivations/radial-distortion.md (default: none)");
 }
 
 SimCamera resolveSimCamera(const SimCameraOptions& o) {
@@ -56,12 +60,21 @@ SimCamera resolveSimCamera(const SimCameraOptions& o) {
         badInput("--focal must be a finite number in (0, 1e6] pixels");
     if (!hasRvl) {
         if (haveRvl) badInput("a perspective camera has no finite r_vl: give --focal F");
+        if (!o.distortion.empty())
+            badInput("--distortion keeps the circle r = r_vl, which a perspective camera has not");
         s.camera =
             CameraModel::fromNativeParameter(type, haveFocal ? o.focal : 0.5 * halfDiagonal, pp);
         return s;
     }
     const double rvl = haveRvl ? o.rvl : 0.7 * halfDiagonal;
     s.camera = CameraModel(type, rvl, pp, needsFocal ? (haveHyper ? o.hyperFocal : rvl) : 0);
+    if (!o.distortion.empty()) {
+        try {
+            s.camera = s.camera.withDistortion(parseNumberList(o.distortion, "--distortion"));
+        } catch (const cv::Exception& e) {
+            badInput("--distortion: " + e.err);
+        }
+    }
     return s;
 }
 

@@ -12,7 +12,7 @@
 
 namespace omnicalib {
 
-//! --model, --rvl, --hyper-focal, --focal, --size, --principal-point.
+//! --model, --rvl, --hyper-focal, --focal, --size, --principal-point, --distortion.
 struct SimCameraOptions {
     std::string model;
     double rvl = 0;
@@ -20,6 +20,7 @@ struct SimCameraOptions {
     double focal = 0;
     std::string size = "1024x768";
     std::string principalPoint;
+    std::string distortion;  //!< "d1,d2,..." (empty: the ideal model)
     CLI::Option* rvlOption = nullptr;
     CLI::Option* hyperFocalOption = nullptr;
     CLI::Option* focalOption = nullptr;

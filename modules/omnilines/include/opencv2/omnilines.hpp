@@ -32,6 +32,7 @@ calibrates the camera from them, from a single image and without a calibration t
 #include <opencv2/omnilines/multi_image_calibration.hpp>
 #include <opencv2/omnilines/paracatadioptric_calibrator.hpp>
 #include <opencv2/omnilines/principal_point.hpp>
+#include <opencv2/omnilines/radial_distortion.hpp>
 #include <opencv2/omnilines/rectification.hpp>
 #include <opencv2/omnilines/vanishing_points.hpp>
 

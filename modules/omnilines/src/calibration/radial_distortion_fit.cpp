@@ -1,0 +1,390 @@
+// SPDX-License-Identifier: Apache-2.0
+// fitRadialDistortion(): r_vl, the principal point and the radial distortion terms of
+// doc/derivations/radial-distortion.md fitted to the pixels of detected line-images.
+//
+// Variable projection: the camera (r_vl, principal point, d_1..d_N: at most 6 numbers) is the
+// variable of NLopt's BOBYQA; at each camera every line-image's normal is the minimiser of its
+// squared first-order distances [BC eq 11, 21-22] (detection::fitNormal(), the weighted
+// eigenproblem re-weighted to the geometric distance), so the cost is a function of the camera
+// alone. The pixels are the detections' inliers, which the detector's thresholds already
+// selected, so the loss is the plain sum of squares; the number of terms is chosen on held-out
+// pixels (every fifth of each line-image).
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <nlopt.hpp>
+#include <opencv2/omnilines/radial_distortion.hpp>
+#include <sstream>
+
+#include "geometry/line_image_geometry.hpp"
+#include "models/radial_distortion.hpp"
+
+namespace cv {
+namespace omnilines {
+
+namespace {
+
+using detection::ModelEval;
+using detection::PointRays;
+
+//! Pixels per line-image at most (evenly subsampled along its inliers).
+const size_t kMaxPointsPerLine = 200;
+//! Every kHeldOutStride-th pixel of a line-image is held out of the fits.
+const size_t kHeldOutStride = 5;
+//! A further term is taken when it lowers the held-out mean squared distance by this share.
+const double kMinHeldOutGain = 0.02;
+//! ... and not when its correlation with r_vl is above this (it would trade with r_vl).
+const double kMaxRvlCorrelation = 0.95;
+//! Fewer line-images cannot separate the terms from r_vl and the normals.
+const int kMinLines = 4;
+//! Returned for a camera outside the domain (a fold, a pixel outside the model's image).
+const double kInvalidCost = 1e30;
+
+struct FitLine {
+    std::vector<int> train, held;
+};
+
+struct Problem {
+    int model = 0;
+    double f = 0;
+    std::vector<float> x, y;
+    std::vector<FitLine> lines;
+    double R0 = 0;
+    Point2d pp0;
+    bool withPP = false;
+    int terms = 0;
+};
+
+struct Camera {
+    double R = 0;
+    Point2d pp;
+    std::vector<double> d;
+};
+
+//! x = (R / R0, u0 - u0', v0 - v0' [with the point], d_1..d_N).
+Camera unpack(const Problem& P, const double* x) {
+    Camera c;
+    c.R = P.R0 * x[0];
+    c.pp = P.pp0;
+    int o = 1;
+    if (P.withPP) {
+        c.pp += Point2d(x[1], x[2]);
+        o = 3;
+    }
+    c.d.assign(x + o, x + o + P.terms);
+    return c;
+}
+
+/** Sum of squared first-order distances over the training pixels (or, with @p heldOut, over
+    the held-out pixels with the normals fitted to the training ones); the residuals and each
+    line's normal when asked. False when the camera is invalid for these pixels. */
+bool evaluate(const Problem& P, const Camera& c, bool heldOut, double& sum, size_t& count,
+              std::vector<double>* residuals = nullptr, std::vector<Vec3d>* normals = nullptr) {
+    sum = 0;
+    count = 0;
+    ModelEval m;
+    try {
+        m = ModelEval(P.model, P.f, models::RadialDistortion(c.d));
+    } catch (const cv::Exception&) {
+        return false;  // terms that fold the image at its centre
+    }
+    PointRays rays;
+    for (const FitLine& L : P.lines) {
+        detection::computeRays(m, c.R, P.x.data(), P.y.data(), L.train, c.pp, rays);
+        for (unsigned char v : rays.valid)
+            if (!v) return false;
+        Vec3d n(0, 0, 0);
+        if (!detection::fitNormal(rays, 3, n)) return false;
+        if (normals) normals->push_back(n);
+        if (heldOut) {
+            detection::computeRays(m, c.R, P.x.data(), P.y.data(), L.held, c.pp, rays);
+            for (unsigned char v : rays.valid)
+                if (!v) return false;
+        }
+        for (size_t i = 0; i < rays.ax.size(); ++i) {
+            // signed first-order distance e = d / |grad d| [BC eq 10, 21-22]
+            const double d = n[0] * rays.ax[i] + n[1] * rays.ay[i] + n[2] * rays.az[i];
+            const double gx = n[0] - n[2] * rays.k[i] * rays.ax[i];
+            const double gy = n[1] - n[2] * rays.k[i] * rays.ay[i];
+            const double e = d / std::sqrt(gx * gx + gy * gy);
+            if (!std::isfinite(e)) return false;
+            sum += e * e;
+            if (residuals) residuals->push_back(e);
+        }
+        count += rays.ax.size();
+    }
+    return count > 0;
+}
+
+double objective(unsigned, const double* x, double*, void* data) {
+    const Problem& P = *static_cast<const Problem*>(data);
+    double sum = 0;
+    size_t count = 0;
+    if (!evaluate(P, unpack(P, x), false, sum, count)) return kInvalidCost;
+    return sum;
+}
+
+struct Solution {
+    std::vector<double> x;
+    double trainMse = 0, heldMse = 0;
+    bool ok = false;
+    Mat covariance;  //!< of x, from the Gauss-Newton Hessian
+};
+
+/** The minimum of the training cost from @p start (N = P.terms) and its covariance. */
+Solution solve(const Problem& P, std::vector<double> start) {
+    const int n = static_cast<int>(start.size());
+    std::vector<double> lo(n), hi(n), step(n);
+    lo[0] = 0.7;
+    hi[0] = 1.3;
+    step[0] = 0.005;
+    int o = 1;
+    if (P.withPP) {
+        const double range = std::max(10.0, 0.08 * P.R0);
+        for (int i = 1; i <= 2; ++i) {
+            lo[i] = -range;
+            hi[i] = range;
+            step[i] = 0.5;
+        }
+        o = 3;
+    }
+    for (int i = o; i < n; ++i) {
+        lo[i] = -0.5;
+        hi[i] = 0.5;
+        step[i] = 0.005;
+    }
+    for (int i = 0; i < n; ++i) start[i] = std::min(hi[i], std::max(lo[i], start[i]));
+    Solution s;
+    nlopt::opt opt(nlopt::LN_BOBYQA, n);
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_initial_step(step);
+    opt.set_min_objective(objective, const_cast<Problem*>(&P));
+    opt.set_xtol_rel(1e-9);
+    opt.set_ftol_rel(1e-12);
+    opt.set_maxeval(3000);
+    double value = 0;
+    try {
+        opt.optimize(start, value);
+    } catch (const nlopt::roundoff_limited&) {
+        // keeps NLopt's best point
+    } catch (const std::exception&) {
+        return s;
+    }
+    if (!(value < kInvalidCost)) return s;
+    s.x = start;
+    const Camera c = unpack(P, s.x.data());
+    double sum = 0;
+    size_t count = 0;
+    std::vector<double> r0;
+    std::vector<Vec3d> normals;
+    if (!evaluate(P, c, false, sum, count, &r0, &normals)) return s;
+    s.trainMse = sum / count;
+    if (!evaluate(P, c, true, sum, count)) return s;
+    s.heldMse = sum / count;
+    // Covariance: J by central differences of the projected residuals (the normals re-fitted at
+    // each camera), cov = sigma^2 (J^T J)^-1, sigma^2 = sum r^2 / (M - n - 2 L).
+    const size_t M = r0.size();
+    Eigen::MatrixXd J(M, n);
+    for (int j = 0; j < n; ++j) {
+        const double h = j == 0 ? 1e-5 : (P.withPP && j <= 2 ? 1e-2 : 1e-5);
+        std::vector<double> xp = s.x, xm = s.x;
+        xp[j] += h;
+        xm[j] -= h;
+        std::vector<double> rp, rm;
+        double sp, sm;
+        size_t cp, cm;
+        if (!evaluate(P, unpack(P, xp.data()), false, sp, cp, &rp) ||
+            !evaluate(P, unpack(P, xm.data()), false, sm, cm, &rm) || rp.size() != M ||
+            rm.size() != M)
+            return s;
+        for (size_t i = 0; i < M; ++i) J(i, j) = (rp[i] - rm[i]) / (2 * h);
+    }
+    const double dof = std::max(1.0, double(M) - n - 2.0 * P.lines.size());
+    const double sigma2 = s.trainMse * M / dof;
+    const Eigen::MatrixXd H = J.transpose() * J;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(H);
+    if (!lu.isInvertible()) return s;
+    const Eigen::MatrixXd C = sigma2 * lu.inverse();
+    s.covariance = Mat(n, n, CV_64F);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) s.covariance.at<double>(a, b) = C(a, b);
+    s.ok = true;
+    return s;
+}
+
+double correlation(const Mat& C, int a, int b) {
+    const double v = C.at<double>(a, a) * C.at<double>(b, b);
+    return v > 0 ? C.at<double>(a, b) / std::sqrt(v) : 0.0;
+}
+
+void checkDetections(const std::vector<DetectionResult>& detections) {
+    if (detections.empty()) CV_Error(Error::StsBadArg, "fitRadialDistortion: no detections");
+    const DetectionResult& a = detections.front();
+    for (size_t i = 0; i < detections.size(); ++i) {
+        const DetectionResult& d = detections[i];
+        if (!d.found())
+            CV_Error_(Error::StsBadArg,
+                      ("fitRadialDistortion: detection %d found no line-images", int(i)));
+        if (d.model != a.model || d.imageSize != a.imageSize || d.hyperFocal != a.hyperFocal)
+            CV_Error(Error::StsBadArg,
+                     "fitRadialDistortion: the detections are not of one camera (model, image "
+                     "size and hyper focal must agree)");
+        if (!cameraModelHasRvl(d.model))
+            CV_Error(Error::StsBadArg, "fitRadialDistortion: the model has no r_vl");
+    }
+}
+
+}  // namespace
+
+CameraModel DistortionFit::camera() const {
+    return CameraModel(model, rvl, principalPoint, hyperFocal).withDistortion(coefficients);
+}
+
+void fitRadialDistortion(const std::vector<DetectionResult>& detections, int terms,
+                         bool refinePrincipalPoint, DistortionFit& fit) {
+    checkDetections(detections);
+    if (terms < -1 || terms > models::kMaxDistortionTerms)
+        CV_Error_(Error::StsBadArg, ("fitRadialDistortion: terms must be -1 (automatic) or 0..%d "
+                                     "(got %d)",
+                                     models::kMaxDistortionTerms, terms));
+    const DetectionResult& first = detections.front();
+    fit = DistortionFit();
+    fit.model = first.model;
+    fit.hyperFocal = first.hyperFocal;
+    // One r_vl and principal point to start from: the median over the detections.
+    std::vector<double> rvls, us, vs;
+    for (const DetectionResult& d : detections) {
+        rvls.push_back(d.rvl);
+        us.push_back(d.principalPoint.x);
+        vs.push_back(d.principalPoint.y);
+    }
+    const auto median = [](std::vector<double> v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+    };
+    Problem P;
+    P.model = first.model;
+    P.f = first.hyperFocal;
+    P.R0 = median(rvls);
+    P.pp0 = Point2d(median(us), median(vs));
+    P.withPP = refinePrincipalPoint;
+    for (const DetectionResult& d : detections) {
+        for (const DetectedLineImage& line : d.lines) {
+            const size_t count = line.inliers.size();
+            if (count < 2 * kHeldOutStride) continue;
+            const size_t stride = std::max<size_t>(1, count / kMaxPointsPerLine);
+            FitLine L;
+            size_t k = 0;
+            for (size_t i = 0; i < count; i += stride, ++k) {
+                const int id = static_cast<int>(P.x.size());
+                P.x.push_back(line.inliers[i].x);
+                P.y.push_back(line.inliers[i].y);
+                (k % kHeldOutStride == kHeldOutStride - 1 ? L.held : L.train).push_back(id);
+            }
+            P.lines.push_back(L);
+        }
+    }
+    fit.lineCount = static_cast<int>(P.lines.size());
+    fit.pointCount = static_cast<int>(P.x.size());
+    fit.rvl = P.R0;
+    fit.principalPoint = P.pp0;
+
+    // N = 0: the ideal model refined on the same pixels (the reference of every comparison).
+    std::vector<double> x0 = {1.0};
+    if (P.withPP) x0.insert(x0.end(), {0.0, 0.0});
+    P.terms = 0;
+    Solution ideal = solve(P, x0);
+    if (!ideal.ok) {
+        fit.status = "the ideal model could not be refined on these line-images";
+        return;
+    }
+    const auto adopt = [&](const Problem& Q, const Solution& s) {
+        const Camera c = unpack(Q, s.x.data());
+        fit.terms = Q.terms;
+        fit.coefficients = c.d;
+        fit.rvl = c.R;
+        fit.principalPoint = c.pp;
+        fit.principalPointRefined = Q.withPP;
+        const Mat& C = s.covariance;
+        fit.rvlSigma = Q.R0 * std::sqrt(C.at<double>(0, 0));
+        fit.principalPointSigma =
+            Q.withPP ? Point2d(std::sqrt(C.at<double>(1, 1)), std::sqrt(C.at<double>(2, 2)))
+                     : Point2d();
+        const int o = Q.withPP ? 3 : 1;
+        fit.sigmas.clear();
+        fit.rvlCorrelation.clear();
+        for (int i = 0; i < Q.terms; ++i) {
+            fit.sigmas.push_back(std::sqrt(C.at<double>(o + i, o + i)));
+            fit.rvlCorrelation.push_back(correlation(C, 0, o + i));
+        }
+        fit.rmsFitted = std::sqrt(s.trainMse);
+    };
+    adopt(P, ideal);
+    fit.rmsIdeal = std::sqrt(ideal.trainMse);
+    fit.heldOutCost.push_back(ideal.heldMse);
+
+    std::ostringstream status;
+    if (fit.lineCount < kMinLines) {
+        status << "ideal model kept: " << fit.lineCount << " line-images, at least " << kMinLines
+               << " are needed to separate distortion terms from r_vl";
+    } else {
+        const int maxTerms = terms < 0 ? models::kMaxDistortionTerms : terms;
+        Solution best = ideal;
+        std::vector<double> x = ideal.x;
+        std::string stop;
+        for (int N = 1; N <= maxTerms; ++N) {
+            Problem Q = P;
+            Q.terms = N;
+            x.push_back(0.0);
+            const Solution s = solve(Q, x);
+            if (!s.ok) {
+                stop = "the fit with " + std::to_string(N) + " terms did not converge";
+                break;
+            }
+            fit.heldOutCost.push_back(s.heldMse);
+            const int o = Q.withPP ? 3 : 1;
+            const double rho = correlation(s.covariance, 0, o + N - 1);
+            if (terms < 0) {
+                if (!(s.heldMse < best.heldMse * (1 - kMinHeldOutGain))) {
+                    std::ostringstream why;
+                    why << "term " << N << " lowered the held-out cost by less than "
+                        << 100 * kMinHeldOutGain << " %";
+                    stop = why.str();
+                    break;
+                }
+                if (std::abs(rho) > kMaxRvlCorrelation) {
+                    std::ostringstream why;
+                    why << "term " << N << " correlates with r_vl (" << rho << ")";
+                    stop = why.str();
+                    break;
+                }
+            } else if (std::abs(rho) > kMaxRvlCorrelation) {
+                std::ostringstream why;
+                why << "warning: term " << N << " correlates with r_vl (" << rho
+                    << "), the data hardly separate them";
+                stop = why.str();
+            }
+            best = s;
+            P.terms = N;
+            x = s.x;
+            adopt(Q, s);
+        }
+        status << fit.terms << (fit.terms == 1 ? " term" : " terms")
+               << (terms < 0 ? " chosen by held-out pixels" : " as asked");
+        if (!stop.empty()) status << " (" << stop << ")";
+    }
+    fit.status = status.str();
+    // The covered field: the largest elevation of any pixel under the fitted camera.
+    const CameraModel cam = fit.camera();
+    double maxPhi = 0;
+    for (size_t i = 0; i < P.x.size(); ++i) {
+        const double phi = cam.elevationFromRadius(
+            std::hypot(P.x[i] - fit.principalPoint.x, P.y[i] - fit.principalPoint.y));
+        if (std::isfinite(phi)) maxPhi = std::max(maxPhi, phi);
+    }
+    fit.coveredElevationDegrees = maxPhi * 180 / models::kPi;
+}
+
+}  // namespace omnilines
+}  // namespace cv
