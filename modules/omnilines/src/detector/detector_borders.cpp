@@ -348,8 +348,14 @@ void findImageBorders(const Mat& edges, const Mat& gradX, const Mat& gradY, Poin
         // through by the camera beyond it; a bright rim band inside a lens circle).
         for (size_t i = 0; i < borders.circles.size(); ++i) {
             const BorderCircle& c = borders.circles[i];
+            // The envelope ends the scene only when nothing lies beyond it: on a full-frame
+            // fisheye the outermost arcs of the scene's own bright surfaces can line up into
+            // a partial circle (coverage 0.3, texture 0.09 outside it on a rendered corridor
+            // looking 5 deg off its axis), which taken as the lens circle moved the principal
+            // point by 70 px; every real lens circle and mirror rim measured has none outside.
             const bool isEnvelope =
-                std::abs(c.radius - envelope.radius) < 2 + 0.01 * envelope.radius;
+                std::abs(c.radius - envelope.radius) < 2 + 0.01 * envelope.radius &&
+                c.textureOutside <= kNoTexture;
             const bool endsScene = c.coverage >= kBorderCoverage &&
                                    c.radius >= 0.5 * envelope.radius &&
                                    c.textureOutside <= kNoTexture &&
