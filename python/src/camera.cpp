@@ -145,6 +145,12 @@ void bindCamera(py::module_& m) {
                 return c.withPrincipalPoint(pairArg(pp, "principal_point"));
             },
             py::arg("principal_point"), "A copy with another principal point.")
+        .def("with_distortion", &CameraModel::withDistortion, py::arg("terms"),
+             "A copy with the radial distortion terms [d1, ...] (at most 3; [] is the ideal "
+             "model): the pixel at radius r sees what the ideal model sees at "
+             "r (1 + sum d_i ((r / r_vl)^(2 i) - 1)) (doc/derivations/radial-distortion.md).")
+        .def_property_readonly("distortion", &CameraModel::distortion,
+                               "The radial distortion terms [d1, ...] ([] for the ideal model).")
         .def("alpha", py::vectorize(&CameraModel::alpha), py::arg("r"),
              "alpha(r) = -r cot(phi(r)) [BC eq 5, Table 2], elementwise over r.")
         .def("elevation_from_radius", py::vectorize(&CameraModel::elevationFromRadius),
@@ -164,9 +170,10 @@ void bindCamera(py::module_& m) {
              "maps of cv2.remap (see doc/python.md).")
         .def("__repr__", [](const CameraModel& c) {
             return cv::format(
-                "CameraModel('%s', r_vl=%.6g, principal_point=(%.6g, %.6g)%s)", c.name().c_str(),
+                "CameraModel('%s', r_vl=%.6g, principal_point=(%.6g, %.6g)%s)%s", c.name().c_str(),
                 c.rvl(), c.principalPoint().x, c.principalPoint().y,
-                c.hyperFocal() > 0 ? cv::format(", hyper_focal=%.6g", c.hyperFocal()).c_str() : "");
+                c.hyperFocal() > 0 ? cv::format(", hyper_focal=%.6g", c.hyperFocal()).c_str() : "",
+                c.distortion().empty() ? "" : ".with_distortion([...])");
         });
 
     py::class_<LineImage>(
