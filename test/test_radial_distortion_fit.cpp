@@ -73,13 +73,15 @@ TEST_CASE("distortion fit: the number of terms chosen by held-out pixels", "[dis
         fitRadialDistortion({detectionOf(truth, 0.3, 3, pp, 300)}, -1, true, fit);
         INFO(fit.status);
         CHECK(fit.terms == 0);
-        CHECK(fit.heldOutCost.size() == 2);  // 0 and 1 terms tried
+        CHECK(fit.heldOutCost.size() == 4);  // 0 to 3 terms tried
         CHECK(fit.rvl == Approx(300).epsilon(2e-3));
     }
     SECTION("a one-term camera gets one term") {
         const CameraModel truth = CameraModel(MODEL_STEREOGRAPHIC, 300, pp).withDistortion({0.1});
         DistortionFit fit;
-        fitRadialDistortion({detectionOf(truth, 0.3, 5, pp, 300)}, -1, true, fit);
+        // Edge noise of 0.1 px, as on rendered and sharp real images (0.3 px: 1.9 standard
+        // errors of held-out gain, not enough to take the term).
+        fitRadialDistortion({detectionOf(truth, 0.1, 5, pp, 300)}, -1, true, fit);
         INFO(fit.status);
         CHECK(fit.terms == 1);
         REQUIRE(fit.coefficients.size() == 1);

@@ -24,7 +24,8 @@ struct CalibrationFile {
 
 /** @brief Reads a calibration written by omnicalib detect / calibrate (YAML, or JSON/XML by
     content): the keys model (a model name), image_size [w, h] or "unknown", principal_point
-    [u, v], r_vl (focal for perspective), hyper_focal for hyper, and for para the full H_c of
+    [u, v], r_vl (focal for perspective), hyper_focal for hyper, distortion [d1, ...] when the
+    camera has radial distortion terms, and for para the full H_c of
     calibrate (H_c, or r_c, f_c, s_k, c_x, c_y: its aspect ratio and skew go to
     pixelTransform; r_vl and principal_point must then agree with f_c and (c_x, c_y)); other
     keys are ignored.

@@ -12,6 +12,7 @@
 #include "detect_batch.hpp"
 #include "detect_choices.hpp"
 #include "detection_yaml.hpp"
+#include "distortion_option.hpp"
 #include "output_files.hpp"
 #include "yaml_guard.hpp"
 
@@ -38,6 +39,7 @@ struct DetectOptions {
     std::string output;
     std::string overlay;
     bool inlierPoints = false;
+    std::string distortion = "none";
 };
 
 bool hasExtension(const std::string& path, std::initializer_list<const char*> exts) {
@@ -88,6 +90,7 @@ void run(const DetectOptions& o) {
     }
 
     const int model = parseModel(o.model, MODELS_WITH_RVL_OR_AUTO);
+    const DistortionChoice distortion = parseDistortionOption(o.distortion);
     // The bound of omnicalib models: a focal beyond 1e7 px is a parabolic mirror (use para).
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
@@ -124,6 +127,17 @@ void run(const DetectOptions& o) {
     const std::string unreliable = unreliableReason(result);
     if (!unreliable.empty()) couldNotDo("no reliable r_vl in '" + o.image + "': " + unreliable);
 
+    // The radial distortion on top of the detected ideal camera (issue 16); the principal point
+    // is refined with it unless it was given.
+    DistortionFit fit;
+    const double idealRvl = result.rvl;
+    DetectionResult written = result;
+    if (distortion.fit) {
+        fit = fitDistortionAndReextract(image, mask, params, distortion, o.principalPoint.empty(),
+                                        result);
+        written = withFittedCamera(result, fit);
+    }
+
     DetectionProvenance prov;
     prov.image = o.image;
     prov.solver = o.solver;
@@ -132,8 +146,9 @@ void run(const DetectOptions& o) {
     // Both files are published together, and only now that the detection succeeded.
     OutputFiles outputs;
     outputs.writeStorage(o.output, [&](cv::FileStorage& fs) {
-        writeDetection(fs, result, prov);
+        writeDetection(fs, written, prov);
         writeDetectionChoices(fs, choices);
+        if (distortion.fit) writeDistortionFit(fs, fit, idealRvl);
     });
     if (!o.overlay.empty()) {
         cv::Mat canvas = image.clone();
@@ -141,11 +156,12 @@ void run(const DetectOptions& o) {
         outputs.writeImage(o.overlay, canvas);
     }
     outputs.commit();
-    const CameraModel camera = result.camera();
+    const CameraModel camera = written.camera();
     std::printf(
         "%s: %zu line-images, r_vl %.2f px (%s, own parameter %.2f px), principal point %s\n",
-        o.output.c_str(), result.lines.size(), result.rvl, camera.name().c_str(),
-        result.nativeParameter, principalPointSummary(choices.principalPoint).c_str());
+        o.output.c_str(), written.lines.size(), written.rvl, camera.name().c_str(),
+        written.nativeParameter, principalPointSummary(choices.principalPoint).c_str());
+    if (distortion.fit) std::printf("%s\n", distortionSummary(fit, idealRvl).c_str());
 }
 
 //! Several images or a folder: one result per image in the folder -o (detect_batch.hpp).
@@ -220,6 +236,7 @@ void setup(CLI::App& app) {
                     "point over the image (PNG or JPEG)");
     sub->add_flag("--inlier-points", o->inlierPoints,
                   "store every inlier pixel of every line-image in the result");
+    addDistortionOption(sub, o->distortion);
     sub->footer(
         "Example: omnicalib detect fisheye.png --model equiangular -o lines.yaml --overlay "
         "lines.png\nExit codes: 0 found, 1 no line-image found (or a file could not be "
@@ -227,7 +244,13 @@ void setup(CLI::App& app) {
         "succeeds replaces both outputs atomically.");
     sub->callback([o, hyperFocal, jobs, shard]() {
         o->hyperFocalGiven = hyperFocal->count() > 0;
-        if (isDetectBatch(o->images, jobs->count() > 0, shard->count() > 0)) return runBatch(*o);
+        if (isDetectBatch(o->images, jobs->count() > 0, shard->count() > 0)) {
+            if (o->distortion != "none")
+                badInput(
+                    "--distortion fits one camera to one image here; for several images of "
+                    "one camera use calibrate-images --distortion");
+            return runBatch(*o);
+        }
         o->image = o->images.front();
         run(*o);
     });

@@ -8,10 +8,11 @@
 // eigenproblem re-weighted to the geometric distance), so the cost is a function of the camera
 // alone. The pixels are the detections' inliers, which the detector's thresholds already
 // selected, so the loss is the plain sum of squares; the number of terms is chosen on held-out
-// pixels (every fifth of each line-image).
+// line-images (crossValidatedCost()).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlopt.hpp>
 #include <opencv2/omnilines/radial_distortion.hpp>
 #include <sstream>
@@ -31,8 +32,15 @@ using detection::PointRays;
 const size_t kMaxPointsPerLine = 200;
 //! Every kHeldOutStride-th pixel of a line-image is held out of the fits.
 const size_t kHeldOutStride = 5;
-//! A further term is taken when it lowers the held-out mean squared distance by this share.
-const double kMinHeldOutGain = 0.02;
+/** More terms are taken when the held-out line-images fit better than with the fewer terms
+    taken before, by much and on most of them: their total squared distance lower by at least
+    kMinHeldOutGain, and more of them better than worse by kMinSignZ standard deviations of a
+    fair coin (a one-sided sign test, 5 %). Measured (doc/distortion.md): on rendered ideal
+    images the terms lower the total by -1 to 4 %, on fewer than 55 % of the line-images; a
+    paired t-test on the gains refuses real terms, because a few long line-images carry most
+    of the curvature (88 % lower on 12 of 12 synthetic line-images was 1.9 standard errors). */
+const double kMinHeldOutGain = 0.05;
+const double kMinSignZ = 1.645;
 //! ... and not when its correlation with r_vl is above this (it would trade with r_vl).
 const double kMaxRvlCorrelation = 0.95;
 //! Fewer line-images cannot separate the terms from r_vl and the normals.
@@ -131,8 +139,10 @@ struct Solution {
     Mat covariance;  //!< of x, from the Gauss-Newton Hessian
 };
 
-/** The minimum of the training cost from @p start (N = P.terms) and its covariance. */
-Solution solve(const Problem& P, std::vector<double> start) {
+/** The minimum of the training cost from @p start (N = P.terms) and, with @p covariance, its
+    covariance; at most @p maxEvaluations cost evaluations. */
+Solution solve(const Problem& P, std::vector<double> start, bool covariance = true,
+               int maxEvaluations = 3000) {
     const int n = static_cast<int>(start.size());
     std::vector<double> lo(n), hi(n), step(n);
     lo[0] = 0.7;
@@ -162,7 +172,7 @@ Solution solve(const Problem& P, std::vector<double> start) {
     opt.set_min_objective(objective, const_cast<Problem*>(&P));
     opt.set_xtol_rel(1e-9);
     opt.set_ftol_rel(1e-12);
-    opt.set_maxeval(3000);
+    opt.set_maxeval(maxEvaluations);
     double value = 0;
     try {
         opt.optimize(start, value);
@@ -182,6 +192,10 @@ Solution solve(const Problem& P, std::vector<double> start) {
     s.trainMse = sum / count;
     if (!evaluate(P, c, true, sum, count)) return s;
     s.heldMse = sum / count;
+    if (!covariance) {
+        s.ok = true;
+        return s;
+    }
     // Covariance: J by central differences of the projected residuals (the normals re-fitted at
     // each camera), cov = sigma^2 (J^T J)^-1, sigma^2 = sum r^2 / (M - n - 2 L).
     const size_t M = r0.size();
@@ -211,6 +225,71 @@ Solution solve(const Problem& P, std::vector<double> start) {
         for (int b = 0; b < n; ++b) s.covariance.at<double>(a, b) = C(a, b);
     s.ok = true;
     return s;
+}
+
+/** The mean squared first-order distance of held-out line-images: the line-images in K = 5
+    folds (every fifth one), the camera fitted to the other folds from @p start, each held-out
+    line-image's normal fitted to its own pixels under that camera. A camera that fits
+    something particular to some line-images (a curve that is not a line, an edge bias along
+    one of them) does not carry over to the others; pixels held out of the same line-images
+    share that with their neighbours and would not notice. +infinity if a fold fails. */
+struct HeldOut {
+    double mse = std::numeric_limits<double>::infinity();
+    std::vector<double> perLine;  //!< sum of squares of each line-image (in P's order)
+};
+
+HeldOut crossValidatedCost(const Problem& P, const std::vector<double>& start) {
+    const size_t K = std::min<size_t>(5, P.lines.size());
+    double sum = 0;
+    size_t count = 0;
+    HeldOut out;
+    out.perLine.assign(P.lines.size(), 0.0);
+    for (size_t fold = 0; fold < K; ++fold) {
+        Problem train = P, test = P;
+        train.lines.clear();
+        test.lines.clear();
+        for (size_t j = 0; j < P.lines.size(); ++j) {
+            if (j % K != fold) {
+                train.lines.push_back(P.lines[j]);
+                continue;
+            }
+            FitLine all = P.lines[j];
+            all.train.insert(all.train.end(), all.held.begin(), all.held.end());
+            all.held.clear();
+            test.lines.push_back(all);
+        }
+        const Solution s = solve(train, start, false, 800);
+        if (!s.ok) return HeldOut();
+        for (size_t j = fold, t = 0; j < P.lines.size(); j += K, ++t) {
+            Problem one = test;
+            one.lines.assign(1, test.lines[t]);
+            double lineSum = 0;
+            size_t lineCount = 0;
+            if (!evaluate(one, unpack(train, s.x.data()), false, lineSum, lineCount))
+                return HeldOut();
+            out.perLine[j] = lineSum;
+            sum += lineSum;
+            count += lineCount;
+        }
+    }
+    if (count) out.mse = sum / count;
+    return out;
+}
+
+//! The share of line-images whose held-out squared distances @p more lowers below @p fewer.
+double shareImproved(const HeldOut& fewer, const HeldOut& more) {
+    const size_t L = fewer.perLine.size();
+    if (!L || more.perLine.size() != L) return 0;
+    size_t better = 0;
+    for (size_t j = 0; j < L; ++j) better += more.perLine[j] < fewer.perLine[j];
+    return double(better) / L;
+}
+
+/** The sign-test statistic of @p more against @p fewer: (better - L/2) / sqrt(L/4) over the
+    L held-out line-images. */
+double signZ(const HeldOut& fewer, const HeldOut& more) {
+    const double L = static_cast<double>(fewer.perLine.size());
+    return L > 0 ? (shareImproved(fewer, more) * L - 0.5 * L) / std::sqrt(0.25 * L) : 0.0;
 }
 
 double correlation(const Mat& C, int a, int b) {
@@ -322,6 +401,12 @@ void fitRadialDistortion(const std::vector<DetectionResult>& detections, int ter
     };
     adopt(P, ideal);
     fit.rmsIdeal = std::sqrt(ideal.trainMse);
+    const bool select = terms < 0 && fit.lineCount >= kMinLines;
+    HeldOut bestHeld;
+    if (select) {
+        bestHeld = crossValidatedCost(P, ideal.x);
+        ideal.heldMse = bestHeld.mse;
+    }
     fit.heldOutCost.push_back(ideal.heldMse);
 
     std::ostringstream status;
@@ -329,10 +414,15 @@ void fitRadialDistortion(const std::vector<DetectionResult>& detections, int ter
         status << "ideal model kept: " << fit.lineCount << " line-images, at least " << kMinLines
                << " are needed to separate distortion terms from r_vl";
     } else {
+        // Every N up to the limit, each fit started from the one before (a term can pay off
+        // only with the next: a d1 alone may not follow a profile that d1 and d2 do). Chosen:
+        // the most terms whose held-out line-images fit better than with the fewer terms
+        // taken before (kMinHeldOutGain, kMinSignZ), among the fits whose terms do not trade
+        // with r_vl.
         const int maxTerms = terms < 0 ? models::kMaxDistortionTerms : terms;
-        Solution best = ideal;
         std::vector<double> x = ideal.x;
         std::string stop;
+        std::ostringstream gains;
         for (int N = 1; N <= maxTerms; ++N) {
             Problem Q = P;
             Q.terms = N;
@@ -342,36 +432,53 @@ void fitRadialDistortion(const std::vector<DetectionResult>& detections, int ter
                 stop = "the fit with " + std::to_string(N) + " terms did not converge";
                 break;
             }
-            fit.heldOutCost.push_back(s.heldMse);
+            x = s.x;
+            HeldOut held;
+            if (select) held = crossValidatedCost(Q, s.x);
+            fit.heldOutCost.push_back(select ? held.mse : s.heldMse);
             const int o = Q.withPP ? 3 : 1;
-            const double rho = correlation(s.covariance, 0, o + N - 1);
+            double rho = 0;
+            for (int i = 0; i < N; ++i)
+                rho = std::max(rho, std::abs(correlation(s.covariance, 0, o + i)));
+
             if (terms < 0) {
-                if (!(s.heldMse < best.heldMse * (1 - kMinHeldOutGain))) {
+                if (rho > kMaxRvlCorrelation) {
                     std::ostringstream why;
-                    why << "term " << N << " lowered the held-out cost by less than "
-                        << 100 * kMinHeldOutGain << " %";
+                    why << N << " terms correlate with r_vl (" << rho << "): not taken";
                     stop = why.str();
-                    break;
+                    continue;
                 }
-                if (std::abs(rho) > kMaxRvlCorrelation) {
-                    std::ostringstream why;
-                    why << "term " << N << " correlates with r_vl (" << rho << ")";
-                    stop = why.str();
-                    break;
-                }
-            } else if (std::abs(rho) > kMaxRvlCorrelation) {
+                const double gain = 1 - held.mse / bestHeld.mse, z = signZ(bestHeld, held);
+                char text[64];
+                if (std::isfinite(held.mse))
+                    std::snprintf(text, sizeof text, "%s%d: %.1f %% on %.0f %% of them",
+                                  N > 1 ? ", " : "", N, 100 * gain,
+                                  100 * shareImproved(bestHeld, held));
+                else
+                    std::snprintf(text, sizeof text, "%s%d: a fold failed", N > 1 ? ", " : "", N);
+                gains << text;
+                if (!(gain >= kMinHeldOutGain && z >= kMinSignZ)) continue;
+            } else if (N == maxTerms && rho > kMaxRvlCorrelation) {
                 std::ostringstream why;
-                why << "warning: term " << N << " correlates with r_vl (" << rho
+                why << "warning: a term correlates with r_vl (" << rho
                     << "), the data hardly separate them";
                 stop = why.str();
             }
-            best = s;
-            P.terms = N;
-            x = s.x;
-            adopt(Q, s);
+            if (terms < 0 || N == maxTerms) {
+                if (select) bestHeld = held;
+                adopt(Q, s);
+            }
+        }
+        if (terms < 0 && stop.empty()) {
+            std::ostringstream why;
+            why << "held-out line-images fitted better than with the terms taken before, by "
+                   "terms: "
+                << gains.str() << "; " << 100 * kMinHeldOutGain
+                << " % needed, on significantly more than half";
+            stop = why.str();
         }
         status << fit.terms << (fit.terms == 1 ? " term" : " terms")
-               << (terms < 0 ? " chosen by held-out pixels" : " as asked");
+               << (terms < 0 ? " chosen by held-out line-images" : " as asked");
         if (!stop.empty()) status << " (" << stop << ")";
     }
     fit.status = status.str();

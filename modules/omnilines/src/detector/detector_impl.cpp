@@ -15,7 +15,7 @@ namespace omnilines {
 CameraModel DetectionResult::camera() const {
     if (!(rvl > 0))
         CV_Error(Error::StsBadArg, "DetectionResult::camera: nothing was detected (r_vl is 0)");
-    return CameraModel(model, rvl, principalPoint, hyperFocal);
+    return CameraModel(model, rvl, principalPoint, hyperFocal).withDistortion(distortion);
 }
 
 namespace {
@@ -210,6 +210,7 @@ class LineImageDetectorImpl CV_FINAL : public LineImageDetector {
     std::vector<StageTime> times_;
     int64 stageStart_ = 0;
     Params params_;
+    models::RadialDistortion distortion_;  //!< of the camera of the current detect() call
     Mat gray_, userMask_, valid_;
     EdgeBuffers edgeBuffers_;
     Mat pyramidBuffer_;
@@ -345,16 +346,19 @@ void LineImageDetectorImpl::detect(InputArray image, const CameraDescription& ca
         CV_Error(Error::StsBadArg,
                  "LineImageDetector::detect: the camera description has no principal point "
                  "(estimatePrincipalPoint() estimates it)");
-    // The description's hyper focal for this call only; Params keep theirs.
+    // The description's hyper focal and distortion for this call only; Params keep theirs.
     const double kept = params_.hyperFocal;
     if (camera.hyperFocal > 0) params_.hyperFocal = camera.hyperFocal;
+    distortion_ = models::RadialDistortion(camera.distortion);
     try {
         detect(image, camera.model, camera.principalPoint, result, mask);
     } catch (...) {
         params_.hyperFocal = kept;
+        distortion_ = models::RadialDistortion();
         throw;
     }
     params_.hyperFocal = kept;
+    distortion_ = models::RadialDistortion();
 }
 
 void LineImageDetectorImpl::detect(InputArray image, int model, Point2d pp, DetectionResult& result,
@@ -447,6 +451,7 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
     result.imageSize = gray_.size();
     result.principalPoint = pp;
     result.hyperFocal = cameraModelNeedsHyperFocal(model) ? params_.hyperFocal : 0;
+    result.distortion = distortion_.terms();
 
     // Stages 1-3: edges, valid area, edge chains, no circles about the principal point.
     stage("valid area");
@@ -492,12 +497,14 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
         pieceParams.minInliers = std::max(kMinPiecePoints, params_.minInliers / 2);
         pieceParams.minExtentDegrees = 0.5 * params_.minExtentDegrees;
     }
-    ransacUncalibrated(chains_, selected, model, pp, lo, hi, pieceParams, stage1_);
+    ransacUncalibrated(chains_, selected, ModelEval(model, params_.hyperFocal, distortion_), pp, lo,
+                       hi, pieceParams, stage1_);
     // Rejections are counted once per candidate: at the final extraction, which sees every
     // chain again, or here when there is none.
     RejectionCounts stage1Rejected;
     stage("curved");
-    markCurvedLines(chains_, ModelEval(model, result.hyperFocal), 0, pp, pieceParams, 0, stage1_);
+    markCurvedLines(chains_, ModelEval(model, result.hyperFocal, distortion_), 0, pp, pieceParams,
+                    0, stage1_);
     countRejected(stage1_, stage1Rejected);
     if (!params_.reextract) {
         result.rejected.concentric += stage1Rejected.concentric;
@@ -507,7 +514,7 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
     // r_vl: [BC §5] takes the median of the line-images' own r_vl; here each vote counts as
     // much as its curvature information fixes r_vl, in a robust random-effects mean
     // (detector_rvl_consensus.hpp).
-    const ModelEval m(model, result.hyperFocal);
+    const ModelEval m(model, result.hyperFocal, distortion_);
     std::vector<RvlVote> votes;
     auto vote = [&]() {
         votes.assign(stage1_.size(), RvlVote());

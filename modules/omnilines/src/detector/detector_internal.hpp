@@ -152,8 +152,8 @@ void countRejected(std::vector<ChainLine>& lines, RejectionCounts& counts);
     (params.seed, chain index), so the output does not depend on thread scheduling. Rejected
     candidates (concentric) are returned with their verdict; their points are taken from the
     chain like an accepted one's. */
-void ransacUncalibrated(const EdgeChains& chains, const std::vector<int>& selected, int model,
-                        Point2d principalPoint, double rvlLo, double rvlHi,
+void ransacUncalibrated(const EdgeChains& chains, const std::vector<int>& selected,
+                        const ModelEval& model, Point2d principalPoint, double rvlLo, double rvlHi,
                         const LineImageDetector::Params& params, std::vector<ChainLine>& out);
 
 /** @brief Extraction with a known calibration (re-extraction): RANSAC over every given chain

@@ -432,12 +432,13 @@ class CalibratedEstimator {
 
 class UncalibratedBody : public ParallelLoopBody {
   public:
-    UncalibratedBody(const EdgeChains& chains, const std::vector<int>& selected, int model,
-                     Point2d pp, double lo, double hi, const LineImageDetector::Params& params,
+    UncalibratedBody(const EdgeChains& chains, const std::vector<int>& selected,
+                     const ModelEval& model, Point2d pp, double lo, double hi,
+                     const LineImageDetector::Params& params,
                      std::vector<std::vector<ChainLine> >& out)
         : chains_(chains),
           selected_(selected),
-          model_(model, params.hyperFocal),
+          model_(model),
           pp_(pp),
           lo_(lo),
           hi_(hi),
@@ -599,8 +600,8 @@ void flatten(std::vector<std::vector<ChainLine> >& perChain, std::vector<ChainLi
 
 }  // namespace
 
-void ransacUncalibrated(const EdgeChains& chains, const std::vector<int>& selected, int model,
-                        Point2d principalPoint, double rvlLo, double rvlHi,
+void ransacUncalibrated(const EdgeChains& chains, const std::vector<int>& selected,
+                        const ModelEval& model, Point2d principalPoint, double rvlLo, double rvlHi,
                         const LineImageDetector::Params& params, std::vector<ChainLine>& out) {
     std::vector<std::vector<ChainLine> > perChain(selected.size());
     parallel_for_(

@@ -106,7 +106,9 @@ KannalaBrandtModel fitKannalaBrandt(const CameraModel& camera, double maxElevati
     const double ySign = export_detail::focalSignY(camera, frame);
     const Point2d pp = camera.principalPoint();
     double exactFocal = 0;
-    const bool exact = models::modelOps(camera.type())
+    // A distorted camera is never exact: its profile is fitted like any other.
+    const bool exact = camera.distortion().empty() &&
+                       models::modelOps(camera.type())
                            .exactKannalaBrandt(
                                models::ModelParams{camera.rvl(), camera.hyperFocal()}, &exactFocal);
     if (exact) {

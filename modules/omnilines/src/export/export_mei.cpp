@@ -146,8 +146,9 @@ MeiFit fitMei(const CameraModel& camera, double phi) {
 }
 
 //! The exact unified model of the sphere-model cameras: (xi, gamma) [BC eq 3, Table 2], from
-//! the model's own conversion (camera_models.hpp).
+//! the model's own conversion (camera_models.hpp); none for a distorted camera.
 bool exactMei(const CameraModel& camera, double* xi, double* gamma) {
+    if (!camera.distortion().empty()) return false;
     return models::modelOps(camera.type())
         .exactMei(models::ModelParams{camera.rvl(), camera.hyperFocal()}, xi, gamma);
 }

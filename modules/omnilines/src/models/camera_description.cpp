@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/omnilines/camera_description.hpp>
 
+#include "models/radial_distortion.hpp"
+
 namespace cv {
 namespace omnilines {
 
@@ -30,6 +32,11 @@ void CameraDescription::validate() const {
                  "CameraDescription: principalPointKnown but no principal point is set");
     if (!std::isfinite(hyperFocal) || hyperFocal < 0)
         CV_Error(Error::StsBadArg, "CameraDescription: hyperFocal must be finite and >= 0");
+    try {
+        const models::RadialDistortion radial(distortion);
+    } catch (const cv::Exception& e) {
+        CV_Error(Error::StsBadArg, "CameraDescription: " + e.err);
+    }
 }
 
 }  // namespace omnilines

@@ -39,6 +39,10 @@ struct CV_EXPORTS_W_SIMPLE CameraDescription {
     /** MODEL_HYPER: the focal f of @cite BermudezCameo2015 Table 2, pixels (> 0). 0 for the
         other models, and for hyper to fall back on LineImageDetector::Params::hyperFocal. */
     CV_PROP_RW double hyperFocal = 0;
+    /** Radial distortion terms d_1..d_N of the camera (CameraModel::withDistortion(); at most
+        3), known from an earlier fit (fitRadialDistortion()): detect() then finds line-images
+        of the distorted camera. Empty: the ideal model. */
+    CV_PROP_RW std::vector<double> distortion;
 
     //! A principal point start (or known point) is set: both coordinates >= 0.
     CV_WRAP bool hasPrincipalPoint() const {
@@ -46,7 +50,7 @@ struct CV_EXPORTS_W_SIMPLE CameraDescription {
     }
     /** @brief Throws cv::Exception (StsBadArg) naming the problem: an unknown or perspective
         model, a known principal point that is not set or not finite, a hyper focal that is
-        negative or not finite. */
+        negative or not finite, invalid distortion terms. */
     CV_WRAP void validate() const;
 };
 

@@ -95,6 +95,9 @@ struct CV_EXPORTS_W_SIMPLE DetectionResult {
     CV_PROP_RW Size imageSize;                 //!< size of the input image
     CV_PROP_RW Point2d principalPoint;         //!< the principal point used, pixels
     CV_PROP_RW double hyperFocal = 0;          //!< the hyper focal used (MODEL_HYPER), else 0
+    //! The radial distortion terms of the camera detected with (CameraDescription::distortion);
+    //! empty for the ideal model.
+    CV_PROP_RW std::vector<double> distortion;
     //! The estimated r_vl in pixels (after refinement when it succeeded); 0 if nothing was found.
     CV_PROP_RW double rvl = 0;
     //! Median of the per-line-image r_vl of the RANSAC stage @cite BermudezCameo2015 §5.
@@ -121,7 +124,7 @@ struct CV_EXPORTS_W_SIMPLE DetectionResult {
 
     //! True when at least one line-image was found and rvl is valid.
     CV_WRAP bool found() const { return rvl > 0 && !lines.empty(); }
-    /** @brief The calibrated camera: model, rvl, principal point, hyper focal.
+    /** @brief The calibrated camera: model, rvl, principal point, hyper focal, distortion.
         @throws cv::Exception if nothing was found (rvl is 0). */
     CV_WRAP CameraModel camera() const;
 };

@@ -34,9 +34,11 @@ struct CV_EXPORTS_W_SIMPLE DistortionFit {
     //! refined on the same pixels (r_vl and principal point), and the chosen fit.
     CV_PROP_RW double rmsIdeal = 0;
     CV_PROP_RW double rmsFitted = 0;
-    /** Mean squared first-order distance (pixels^2) of the held-out pixels (every fifth pixel of
-        each line-image, left out of the fits) for 0, 1, ... terms: the criterion of the number
-        of terms. */
+    /** With terms = -1: the mean squared first-order distance (pixels^2) of held-out
+        line-images (5 folds of the line-images; the camera fitted to the others, each held-out
+        line-image's normal to its own pixels) for 0, 1, ... terms, the criterion of the number
+        of terms. With a given number: the same of every fifth pixel of each line-image, left out
+        of the fit. */
     CV_PROP_RW std::vector<double> heldOutCost;
     //! The largest elevation (degrees) any line-image pixel reaches: the fit is valid up to it.
     CV_PROP_RW double coveredElevationDegrees = 0;
@@ -57,9 +59,10 @@ first-order distances at each camera, [BC eq 11] with geometric weights).
 
 @param detections detections of one camera (same model, image size, hyper focal), each with its
        line-images' inliers, as LineImageDetector::detect() returns them.
-@param terms the number of terms, 0..3, or -1: chosen by held-out pixels (every fifth pixel of
-       each line-image is left out of the fits; a term is taken when it lowers their mean
-       squared distance by more than 2 %, and not when its correlation with r_vl exceeds 0.95).
+@param terms the number of terms, 0..3, or -1: chosen by held-out line-images (5 folds; every
+       number of terms is fitted and the one with the lowest mean squared distance of the
+       held-out line-images, each term charged 2 % of it, is taken, but not one whose terms
+       correlate with r_vl beyond 0.95).
 @param refinePrincipalPoint refine the principal point too (else it stays the detection's).
 @param[out] fit the result. With fewer than 4 line-images, or when the ideal model is chosen, fit
        holds the ideal camera refined on the same pixels and terms = 0; fit.status says which.
