@@ -74,7 +74,7 @@ TEST_CASE("omnicalib --distortion refuses bad values", "[cli][distortion]") {
                                  "--distortion", "7", "-o", dir + "/out.yaml"});
     CHECK(r.err.find("--distortion must be none, auto or a number of terms 0..3") !=
           std::string::npos);
-    for (const char* bad : {"0.6,0.4", "0.1,0.1,0.1,0.1", "x"}) {
+    for (const char* bad : {"-1.5", "0.1,0.1,0.1,0.1", "x"}) {
         const auto s = runOmnicalib({"simulate", "render", "--model", "equiangular", "--distortion",
                                      bad, "-o", dir + "/img.png"});
         INFO(bad << ": " << s.err);

@@ -26,8 +26,8 @@ std::vector<CameraModel> idealCameras() {
     return out;
 }
 
-//! Terms of the size real lenses have: r(theta) moves by 10-20 px at the rim.
-const std::vector<double> kTerms = {0.05, -0.02};
+//! Terms that move r(theta) by several pixels inside the image and tens of pixels beyond r_vl.
+const std::vector<double> kTerms = {0.3, -0.1};
 
 }  // namespace
 
@@ -53,7 +53,7 @@ TEST_CASE("radial distortion: r_vl stays the 90 deg radius and pixel <-> ray rou
         CHECK(c.elevationFromRadius(300.0) == Approx(kPi / 2).margin(1e-12));
         CHECK(c.radiusFromElevation(kPi / 2) == Approx(300.0).epsilon(1e-12));
         // The warp moves the profile by more than 2 px somewhere inside the image (it is real;
-        // 2.8 px at most for orthographic, whose image ends at r_vl).
+        // about 5 px at most for orthographic, whose image ends at r_vl).
         double moved = 0;
         for (double r = 10; r < std::min(0.95 * c.maxRadius(), 500.0); r += 10)
             moved = std::max(moved, std::abs(c.undistortRadius(r) - r));
@@ -77,7 +77,7 @@ TEST_CASE("radial distortion: r_vl stays the 90 deg radius and pixel <-> ray rou
 
 TEST_CASE("radial distortion: alpha_d derivatives match central differences", "[distortion]") {
     for (const CameraModel& ideal : idealCameras()) {
-        const CameraModel c = ideal.withDistortion({0.04, -0.03, 0.01});
+        const CameraModel c = ideal.withDistortion({0.2, -0.1, 0.03});
         INFO(c.name());
         const double rMax = std::min(0.9 * c.maxRadius(), 500.0);
         for (double r = 5; r < rMax; r *= 1.5) {
@@ -91,7 +91,7 @@ TEST_CASE("radial distortion: alpha_d derivatives match central differences", "[
 }
 
 TEST_CASE("radial distortion: the kernel's alpha, k and their r_vl derivatives", "[distortion]") {
-    const models::RadialDistortion radial({0.05, -0.02});
+    const models::RadialDistortion radial({0.3, -0.1});
     for (const CameraModel& c : idealCameras()) {
         INFO(c.name());
         const detection::ModelEval m(c.type(), c.hyperFocal(), radial);
@@ -110,23 +110,24 @@ TEST_CASE("radial distortion: the kernel's alpha, k and their r_vl derivatives",
             CHECK(t.dAlphaDR == Approx((p.alpha - q.alpha) / (2 * h)).epsilon(1e-5).margin(1e-9));
             CHECK(t.dkDR == Approx((p.k - q.k) / (2 * h)).epsilon(1e-4).margin(1e-12));
         }
-        // The value the second reader checked: equiangular, R = 300, d = (0.05, -0.02).
-        if (c.type() == MODEL_EQUIANGULAR) {
-            detection::AlphaTerms t;
-            detection::alphaAndRDerivatives(m, 50.0, R, t);
-            CHECK(t.dAlphaDR == Approx(-0.67156627).epsilon(1e-7));
-            detection::alphaAndRDerivatives(m, 450.0, R, t);
-            CHECK(t.dAlphaDR == Approx(-5.20444954).epsilon(1e-7));
-        }
     }
 }
 
 TEST_CASE("radial distortion: the warp's inverse and its fold", "[distortion]") {
-    const models::RadialDistortion radial({0.1, -0.05});
-    // u'(t) = 1 + 0.1 (3 t^2 - 1) - 0.05 (5 t^4 - 1) = 0.95 + 0.3 t^2 - 0.25 t^4: zero at
-    // t^2 = (0.3 + sqrt(0.09 + 0.95)) / 0.5.
-    const double tFold = std::sqrt((0.3 + std::sqrt(0.09 + 0.95)) / 0.5);
-    CHECK(radial.foldRatio() == Approx(tFold).epsilon(1e-9));
+    const models::RadialDistortion radial({0.3, -0.1});
+    // r_u'(t) = 1 - 0.6 t^2 + 1.5 t^4 - 0.7 t^6 (radial_distortion.cpp): positive up to the fold
+    // and zero there; r_u = r at r = 0 (slope 1) and at r = r_vl.
+    const double fold = radial.foldRatio();
+    const auto slope = [](double t) {
+        return 1 - 0.6 * t * t + 1.5 * std::pow(t, 4) - 0.7 * std::pow(t, 6);
+    };
+    CHECK(fold > 1.3);
+    CHECK(fold < 1.5);
+    CHECK(slope(fold) == Approx(0).margin(1e-9));
+    CHECK(radial.at(fold * 300, 300).du == Approx(0).margin(1e-9));
+    CHECK(radial.at(0.7 * 300, 300).du == Approx(slope(0.7)).epsilon(1e-12));
+    CHECK(radial.undistort(300, 300) == Approx(300).epsilon(1e-15));
+    CHECK(radial.at(1e-3, 300).du == Approx(1).epsilon(1e-6));
     for (double r : {1e-6, 1.0, 100.0, 300.0, 400.0}) {
         const double u = radial.undistort(r, 300);
         CHECK(radial.distort(u, 300) == Approx(r).epsilon(1e-12));
@@ -138,7 +139,7 @@ TEST_CASE("radial distortion: invalid terms are refused with a clear error", "[d
     const CameraModel c(MODEL_EQUIANGULAR, 300, cv::Point2d(0, 0));
     CHECK_THROWS_WITH(c.withDistortion({0.1, 0.1, 0.1, 0.1}), Catch::Contains("at most 3"));
     CHECK_THROWS_WITH(c.withDistortion({std::nan("")}), Catch::Contains("not finite"));
-    CHECK_THROWS_WITH(c.withDistortion({0.6, 0.4}), Catch::Contains("folds the image"));
+    CHECK_THROWS_WITH(c.withDistortion({-1.5}), Catch::Contains("fold the image"));
     CHECK_THROWS_WITH(CameraModel::perspective(500, cv::Point2d(0, 0)).withDistortion({0.1}),
                       Catch::Contains("perspective"));
 }

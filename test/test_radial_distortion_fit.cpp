@@ -40,7 +40,8 @@ DetectionResult detectionOf(const CameraModel& camera, double sigma, uint64 seed
 }  // namespace
 
 TEST_CASE("distortion fit: exact recovery on noise-free pixels", "[distortion]") {
-    for (int model : {MODEL_EQUIANGULAR, MODEL_PARA, MODEL_HYPER}) {
+    for (int model : {MODEL_EQUIANGULAR, MODEL_PARA, MODEL_HYPER, MODEL_STEREOGRAPHIC,
+                      MODEL_ORTHOGRAPHIC, MODEL_EQUISOLID}) {
         const double f = model == MODEL_HYPER ? 350 : 0;
         const CameraModel truth =
             CameraModel(model, 300, cv::Point2d(515.5, 381.25), f).withDistortion({0.08, -0.03});
@@ -59,13 +60,13 @@ TEST_CASE("distortion fit: exact recovery on noise-free pixels", "[distortion]")
         CHECK(fit.rmsFitted < 1e-4);
         CHECK(fit.rmsIdeal > 100 * fit.rmsFitted);
         // The fitted camera's profile is the truth's.
-        for (double r = 20; r < 500; r += 40)
+        for (double r = 20; r < std::min(500.0, 0.98 * truth.maxRadius()); r += 40)
             CHECK(fit.camera().elevationFromRadius(r) ==
                   Approx(truth.elevationFromRadius(r)).margin(1e-7));
     }
 }
 
-TEST_CASE("distortion fit: the number of terms chosen by held-out pixels", "[distortion]") {
+TEST_CASE("distortion fit: the number of terms chosen by held-out line-images", "[distortion]") {
     const cv::Point2d pp(512, 384);
     SECTION("an ideal camera keeps the ideal model") {
         const CameraModel truth(MODEL_EQUIANGULAR, 300, pp);

@@ -15,6 +15,7 @@
 #include "detect_batch.hpp"
 #include "detect_choices.hpp"
 #include "detection_yaml.hpp"
+#include "distortion_option.hpp"
 #include "output_files.hpp"
 #include "progress.hpp"
 
@@ -37,6 +38,7 @@ struct CalibrateImagesOptions {
     int threads = 0;
     std::string output;
     std::string perImage;
+    std::string distortion = "none";
 };
 
 //! One input as the output lists it.
@@ -160,6 +162,7 @@ void run(const CalibrateImagesOptions& o) {
         }
     }
     const int model = parseModel(o.model, MODELS_WITH_RVL);
+    const DistortionChoice distortion = parseDistortionOption(o.distortion);
     // The bound of omnicalib models: a focal beyond 1e7 px is a parabolic mirror (use para).
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
@@ -277,10 +280,44 @@ void run(const CalibrateImagesOptions& o) {
                    " images (first reason: " + why + ")");
     }
 
+    // The radial distortion on top of the joint ideal camera (issue 16): fitted to the used
+    // images' line-images together, which carry it far better than one image's.
+    DistortionFit fit;
+    const double idealRvl = calib.rvl;
+    if (distortion.fit) {
+        std::vector<cv::Mat> used;
+        std::vector<DetectionResult> usedDetections;
+        std::vector<int> slots;
+        for (const InputEntry& e : entries) {
+            if (e.slot < 0 || !calib.images[e.slot].used) continue;
+            used.push_back(images[e.slot]);
+            usedDetections.push_back(detections[e.slot]);
+            usedDetections.back().rvl = calib.rvl;  // the joint camera is the start
+            usedDetections.back().principalPoint = calib.principalPoint;
+            slots.push_back(e.slot);
+        }
+        std::fprintf(stderr, "calibrate-images: fitting the radial distortion to %zu images\n",
+                     used.size());
+        const bool refinePoint = choice.status == PRINCIPAL_POINT_ESTIMATED;
+        fit = fitDistortionAndReextract(used, mask, dp, distortion, refinePoint, usedDetections);
+        for (size_t i = 0; i < slots.size(); ++i) detections[slots[i]] = usedDetections[i];
+        calib.rvl = fit.rvl;
+        calib.rvlSigmaCurvature = fit.rvlSigma;
+        calib.principalPoint = fit.principalPoint;
+        if (refinePoint) {
+            choice.principalPoint = fit.principalPoint;
+            calib.principalPointSigma = fit.principalPointSigma;
+        }
+    }
+
     // Every output is published together, only now that the calibration succeeded.
     OutputFiles outputs;
     outputs.writeStorage(o.output, [&](cv::FileStorage& fs) {
         writeCalibration(fs, calib, choice, detections, entries, o.seed);
+        if (distortion.fit) {
+            if (fit.terms > 0) fs << "distortion" << fit.coefficients;
+            writeDistortionFit(fs, fit, idealRvl);
+        }
     });
     if (!perImage.empty()) {
         outputs.createFolder(perImage);
@@ -302,6 +339,7 @@ void run(const CalibrateImagesOptions& o) {
         "images used\n",
         o.output.c_str(), calib.rvl, calib.rvlSigmaSpread, calib.rvlSigmaCurvature,
         principalPointSummary(choice).c_str(), calib.usedImages, entries.size());
+    if (distortion.fit) std::printf("%s\n", distortionSummary(fit, idealRvl).c_str());
 }
 
 void setup(CLI::App& app) {
@@ -327,6 +365,7 @@ void setup(CLI::App& app) {
     CLI::Option* hyperFocal = sub->add_option(
         "--hyper-focal", o->hyperFocal, "the focal f of [BC Table 2], required for --model hyper");
     sub->add_option("--seed", o->seed, "seed of the RANSAC")->capture_default_str();
+    addDistortionOption(sub, o->distortion);
     sub->add_option("--reject-sigmas", o->rejectSigmas,
                     "reject an image whose own r_vl is this many robust sigmas (1.4826 MAD) ...")
         ->capture_default_str();

@@ -27,10 +27,11 @@ void addSimCameraOptions(CLI::App* sub, SimCameraOptions& o) {
     sub->add_option("--size", o.size, "image size WxH")->capture_default_str();
     sub->add_option("--principal-point", o.principalPoint,
                     "principal point U,V in pixels (default: the image centre W/2,H/2)");
-    sub->add_option("--distortion", o.distortion,
-                    "radial distortion terms D1,D2,... (at most 3) on top of the model: the pixel "
-                    "at radius r sees what the ideal model sees at r (1 + sum Di ((r/r_vl)^2i - "
-                    "1)), doc/derivations/radial-distortion.md (default: none)");
+    sub->add_option(
+        "--distortion", o.distortion,
+        "radial distortion terms D1,D2,... (at most 3) on top of the model: the pixel "
+        "at radius r sees what the ideal model sees at r (1 + sum Di (t^(2i+2) - t^2)), "
+        "t = r/r_vl, doc/derivations/radial-distortion.md (default: none)");
 }
 
 SimCamera resolveSimCamera(const SimCameraOptions& o) {

@@ -37,36 +37,49 @@ DistortionChoice parseDistortionOption(const std::string& text) {
     auto decides on the second detection's pixels. */
 const int kProvisionalTerms = 2;
 
-DistortionFit fitDistortionAndReextract(const cv::Mat& image, const cv::Mat& mask,
+DistortionFit fitDistortionAndReextract(const std::vector<cv::Mat>& images, const cv::Mat& mask,
                                         const LineImageDetector::Params& params,
                                         const DistortionChoice& choice, bool refinePrincipalPoint,
-                                        DetectionResult& result) {
+                                        std::vector<DetectionResult>& detections) {
     DistortionFit ideal;
-    fitRadialDistortion({result}, 0, refinePrincipalPoint, ideal);
+    fitRadialDistortion(detections, 0, refinePrincipalPoint, ideal);
     DistortionFit provisional;
-    fitRadialDistortion({result}, choice.terms < 0 ? kProvisionalTerms : choice.terms,
+    fitRadialDistortion(detections, choice.terms < 0 ? kProvisionalTerms : choice.terms,
                         refinePrincipalPoint, provisional);
-    if (provisional.terms == 0) {
-        provisional.status += choice.terms < 0 ? "; auto: the ideal model kept" : "";
-        return provisional;
-    }
-    CameraDescription camera(result.model, provisional.principalPoint, true, result.hyperFocal);
+    if (provisional.terms == 0) return provisional;
+    CameraDescription camera(detections.front().model, provisional.principalPoint, true,
+                             detections.front().hyperFocal);
     camera.distortion = provisional.coefficients;
     LineImageDetector::Params again = params;
     again.rvlMin = 0.97 * provisional.rvl;
     again.rvlMax = 1.03 * provisional.rvl;
-    DetectionResult second;
-    LineImageDetector::create(again)->detect(image, camera, second, mask);
-    if (!second.found()) {
+    const cv::Ptr<LineImageDetector> detector = LineImageDetector::create(again);
+    // Each image detected again with the provisional camera; one where that finds nothing
+    // keeps its ideal detection's pixels.
+    std::vector<DetectionResult> second = detections;
+    int redetected = 0;
+    for (size_t i = 0; i < images.size(); ++i) {
+        DetectionResult d;
+        detector->detect(images[i], camera, d, mask);
+        if (!d.found()) continue;
+        // Its pixels are fitted from the ideal start again (below); the start is the
+        // provisional camera's point and r_vl for every image.
+        d.distortion.clear();
+        second[i] = d;
+        ++redetected;
+    }
+    if (redetected == 0) {
         provisional.status += "; the re-extraction with the fitted camera found nothing";
         return choice.terms < 0 ? ideal : provisional;
     }
-    // The second detection's pixels are fitted from the ideal start again (the number of terms
-    // chosen there with auto), so the provisional terms are not taken on trust. Without terms
-    // then, the first detection and the ideal model stand.
-    second.distortion.clear();
+    for (DetectionResult& d : second) {
+        d.principalPoint = provisional.principalPoint;
+        d.rvl = provisional.rvl;
+    }
+    // The provisional terms are not taken on trust: the number of terms is chosen again (auto)
+    // on the new pixels, and without terms there the ideal detections and model stand.
     DistortionFit refit;
-    fitRadialDistortion({second}, choice.terms, refinePrincipalPoint, refit);
+    fitRadialDistortion(second, choice.terms, refinePrincipalPoint, refit);
     if (refit.terms == 0) {
         ideal.status = refit.status + " on the pixels of a re-extraction with " +
                        std::to_string(provisional.terms) +
@@ -76,9 +89,23 @@ DistortionFit fitDistortionAndReextract(const cv::Mat& image, const cv::Mat& mas
     }
     refit.status += " on the pixels of a re-extraction with the provisional camera (" +
                     std::to_string(provisional.terms) + " terms)";
-    second.principalPoint = result.principalPoint;  // the detection's own start, as before
-    result = second;
+    for (size_t i = 0; i < second.size(); ++i) {
+        second[i].principalPoint = detections[i].principalPoint;  // each detection's own start
+        second[i].rvl = detections[i].rvl;
+    }
+    detections = second;
     return refit;
+}
+
+DistortionFit fitDistortionAndReextract(const cv::Mat& image, const cv::Mat& mask,
+                                        const LineImageDetector::Params& params,
+                                        const DistortionChoice& choice, bool refinePrincipalPoint,
+                                        DetectionResult& result) {
+    std::vector<DetectionResult> detections{result};
+    const DistortionFit fit = fitDistortionAndReextract(std::vector<cv::Mat>{image}, mask, params,
+                                                        choice, refinePrincipalPoint, detections);
+    result = detections.front();
+    return fit;
 }
 
 DetectionResult withFittedCamera(const DetectionResult& result, const DistortionFit& fit) {

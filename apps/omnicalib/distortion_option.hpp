@@ -23,11 +23,17 @@ void addDistortionOption(CLI::App* sub, std::string& text);
 //! "none", "auto" or 0..3; CliError(EXIT_BAD_INPUT) otherwise.
 DistortionChoice parseDistortionOption(const std::string& text);
 
-/** The distortion of the camera of @p result (a detection of @p image with @p params, @p mask)
-    fitted with @p choice.terms (-1: automatic); with terms, the image is detected again with
-    the fitted camera (its principal point fixed, r_vl within 3 % of the fit), whose line-images
-    follow the lens farther, and the same number of terms is fitted again to them. @p result
-    becomes that second detection when it found line-images. */
+/** The distortion of the camera of @p detections (of @p images, one camera, with @p params,
+    @p mask) fitted jointly with @p choice.terms (-1: automatic). A provisional fit (auto: 2
+    terms) re-extracts every image with its camera (principal point fixed, r_vl within 3 %),
+    whose line-images follow the lens farther; the terms are then fitted again (auto: their
+    number chosen again) to those pixels, and @p detections become the re-extractions. When
+    that fit keeps the ideal model, the detections stay and the ideal refit is returned. */
+cv::omnilines::DistortionFit fitDistortionAndReextract(
+    const std::vector<cv::Mat>& images, const cv::Mat& mask,
+    const cv::omnilines::LineImageDetector::Params& params, const DistortionChoice& choice,
+    bool refinePrincipalPoint, std::vector<cv::omnilines::DetectionResult>& detections);
+//! The same for one image.
 cv::omnilines::DistortionFit fitDistortionAndReextract(
     const cv::Mat& image, const cv::Mat& mask,
     const cv::omnilines::LineImageDetector::Params& params, const DistortionChoice& choice,

@@ -148,7 +148,8 @@ void bindCamera(py::module_& m) {
         .def("with_distortion", &CameraModel::withDistortion, py::arg("terms"),
              "A copy with the radial distortion terms [d1, ...] (at most 3; [] is the ideal "
              "model): the pixel at radius r sees what the ideal model sees at "
-             "r (1 + sum d_i ((r / r_vl)^(2 i) - 1)) (doc/derivations/radial-distortion.md).")
+             "r (1 + sum d_i (t^(2 i + 2) - t^2)), t = r / r_vl "
+             "(doc/derivations/radial-distortion.md).")
         .def_property_readonly("distortion", &CameraModel::distortion,
                                "The radial distortion terms [d1, ...] ([] for the ideal model).")
         .def("alpha", py::vectorize(&CameraModel::alpha), py::arg("r"),

@@ -348,17 +348,24 @@ void fitRadialDistortion(const std::vector<DetectionResult>& detections, int ter
     P.R0 = median(rvls);
     P.pp0 = Point2d(median(us), median(vs));
     P.withPP = refinePrincipalPoint;
+    // Only pixels inside the fitted part of the domain at the start (ModelEval::maxFitRadius():
+    // 10 deg inside the elevation limit, 140 deg at most), as the detector fits: at the limit
+    // itself (orthographic's r = r_vl) the cost ends at a wall.
+    const double maxRadius = 0.98 * detection::ModelEval(P.model, P.f).maxFitRadius(P.R0);
     for (const DetectionResult& d : detections) {
         for (const DetectedLineImage& line : d.lines) {
-            const size_t count = line.inliers.size();
+            std::vector<Point2f> inside;
+            for (const Point2f& q : line.inliers)
+                if (std::hypot(q.x - P.pp0.x, q.y - P.pp0.y) < maxRadius) inside.push_back(q);
+            const size_t count = inside.size();
             if (count < 2 * kHeldOutStride) continue;
             const size_t stride = std::max<size_t>(1, count / kMaxPointsPerLine);
             FitLine L;
             size_t k = 0;
             for (size_t i = 0; i < count; i += stride, ++k) {
                 const int id = static_cast<int>(P.x.size());
-                P.x.push_back(line.inliers[i].x);
-                P.y.push_back(line.inliers[i].y);
+                P.x.push_back(inside[i].x);
+                P.y.push_back(inside[i].y);
                 (k % kHeldOutStride == kHeldOutStride - 1 ? L.held : L.train).push_back(id);
             }
             P.lines.push_back(L);
@@ -444,7 +451,8 @@ void fitRadialDistortion(const std::vector<DetectionResult>& detections, int ter
             if (terms < 0) {
                 if (rho > kMaxRvlCorrelation) {
                     std::ostringstream why;
-                    why << N << " terms correlate with r_vl (" << rho << "): not taken";
+                    why << N << (N == 1 ? " term correlates" : " terms correlate") << " with r_vl ("
+                        << rho << "): not taken";
                     stop = why.str();
                     continue;
                 }

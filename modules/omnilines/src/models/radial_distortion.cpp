@@ -9,12 +9,13 @@ namespace cv {
 namespace omnilines {
 namespace models {
 
-//! r_u'(r) at t = r / R (it depends on t only): 1 + sum d_i ((2 i + 1) t^(2 i) - 1).
+//! r_u'(r) at t = r / R (it depends on t only): 1 + sum d_i ((2 i + 3) t^(2 i + 2) - 3 t^2).
 static double slopeAtRatio(const double* d, int count, double t) {
-    double s = 1, t2 = t * t, p = 1;
+    const double t2 = t * t;
+    double s = 1, p = t2;  // p = t^(2 i + 2)
     for (int i = 1; i <= count; ++i) {
         p *= t2;
-        s += d[i - 1] * ((2 * i + 1) * p - 1);
+        s += d[i - 1] * ((2 * i + 3) * p - 3 * t2);
     }
     return s;
 }
@@ -23,22 +24,14 @@ RadialDistortion::RadialDistortion(const std::vector<double>& terms) {
     if (terms.size() > static_cast<size_t>(kMaxDistortionTerms))
         CV_Error_(Error::StsBadArg, ("radial distortion: at most %d terms (got %d)",
                                      kMaxDistortionTerms, static_cast<int>(terms.size())));
-    double sum = 0;
     for (size_t i = 0; i < terms.size(); ++i) {
         if (!std::isfinite(terms[i]))
             CV_Error_(Error::StsBadArg, ("radial distortion: term d%d is not finite", int(i) + 1));
         d_[i] = terms[i];
-        sum += terms[i];
     }
     // Trailing zero terms are the same camera with fewer terms.
     count_ = static_cast<int>(terms.size());
     while (count_ > 0 && d_[count_ - 1] == 0) --count_;
-    // r_u'(0) = w(0) = 1 - sum d_i: the central focal length scales by 1 / (1 - sum d_i).
-    if (!(1 - sum > 0.05))
-        CV_Error_(Error::StsBadArg,
-                  ("radial distortion: 1 - (d1 + d2 + ...) = %g folds the image at its centre "
-                   "(it must be > 0.05)",
-                   1 - sum));
     // The first fold: a scan in t = r / R, then bisection to 1e-12.
     const double step = 1.0 / 256, tMax = 20;
     for (double t = step; t <= tMax; t += step) {
@@ -51,22 +44,28 @@ RadialDistortion::RadialDistortion(const std::vector<double>& terms) {
         fold_ = lo;
         break;
     }
+    // The warp must image the vanishing line: increasing up to r = r_vl at least.
+    if (fold_ <= 1)
+        CV_Error_(Error::StsBadArg,
+                  ("radial distortion: the terms fold the image at %.3g r_vl, inside the "
+                   "vanishing-line circle",
+                   fold_));
 }
 
 RadialWarp RadialDistortion::at(double r, double R) const {
     RadialWarp q;
     q.u = r;
     if (count_ == 0) return q;
-    // w = 1 + sum d_i (t^(2i) - 1), w' = sum d_i 2i t^(2i-1) / R, w'' = sum d_i 2i (2i-1)
-    // t^(2i-2) / R^2, with t = r / R; w' / r = sum d_i 2i t^(2i-2) / R^2.
+    // w = 1 + sum d_i (t^(2i+2) - t^2), t = r / R: w(0) = 1 and w(R) = 1 for any terms;
+    // w' / r = sum d_i ((2i+2) t^(2i) - 2) / R^2, w'' = sum d_i ((2i+2)(2i+1) t^(2i) - 2) / R^2.
     const double t = r / R, t2 = t * t, R2 = R * R;
-    double w = 1, wr = 0, w2 = 0, p = 1;  // p = t^(2i-2)
+    double w = 1, wr = 0, w2 = 0, p = 1;  // p = t^(2i)
     for (int i = 1; i <= count_; ++i) {
         const double d = d_[i - 1];
-        w += d * (p * t2 - 1);
-        wr += d * 2 * i * p / R2;
-        w2 += d * 2 * i * (2 * i - 1) * p / R2;
         p *= t2;
+        w += d * (p * t2 - t2);
+        wr += d * ((2 * i + 2) * p - 2) / R2;
+        w2 += d * ((2 * i + 2) * (2 * i + 1) * p - 2) / R2;
     }
     const double w1 = wr * r;
     q.w = w;

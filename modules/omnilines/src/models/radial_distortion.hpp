@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // The radial distortion of doc/derivations/radial-distortion.md: a warp of the image about the
-// principal point that keeps the circle r = r_vl,
-//   r_u(r) = r w(r),  w(r) = 1 + sum_{i=1..N} d_i ((r / R)^(2 i) - 1),
+// principal point that keeps the circle r = r_vl and the scale at the centre,
+//   r_u(r) = r w(r),  w(r) = 1 + sum_{i=1..N} d_i ((r / R)^(2 i + 2) - (r / R)^2),
 // so that the pixel at radius r of the real camera sees the ray the ideal model of parameter
 // R sees at r_u, and alpha_d(r) = alpha_model(r_u) / w(r) (closed form, no root finding).
-// N = 0 is the ideal model, exactly: every caller takes the ideal path when !active().
+// w(0) = 1 because line-images cannot see the scale of alpha (a ray map (x, y, z) ->
+// (x, y, k z) takes planes through the viewpoint to planes): a warp free at the centre would
+// trade with that invisible scale. N = 0 is the ideal model, exactly: every caller takes the
+// ideal path when !active().
 #ifndef OMNILINES_SRC_RADIAL_DISTORTION_HPP
 #define OMNILINES_SRC_RADIAL_DISTORTION_HPP
 
@@ -33,7 +36,7 @@ class RadialDistortion {
   public:
     RadialDistortion() {}
     /** @throws cv::Exception (StsBadArg) for more than kMaxDistortionTerms terms, a term that
-        is not finite, or terms that fold the image at its centre (1 - sum d_i <= 0.05). */
+        is not finite, or terms that fold the image inside the circle r = r_vl. */
     explicit RadialDistortion(const std::vector<double>& terms);
 
     bool active() const { return count_ > 0; }

@@ -81,8 +81,9 @@ pixel (x, y) is proportional to (x, s y, -alpha(r)) and a plane with normal n im
 line-image n_x x + s n_y y - n_z alpha(r) = 0 (eq. 6).
 
 A camera may carry a radial distortion on top of its model (withDistortion()): the pixel at
-radius r sees the ray the ideal model sees at r_u(r) = r (1 + sum_i d_i ((r / r_vl)^(2 i) - 1)),
-a warp that keeps the circle r = r_vl, so that r_vl stays the 90 deg radius of the profile
+radius r sees the ray the ideal model sees at r_u(r) = r (1 + sum_i d_i (t^(2 i + 2) - t^2)),
+t = r / r_vl, a warp that keeps the circle r = r_vl, so that r_vl stays the 90 deg radius of the
+profile, and the scale at the centre, which line-images cannot see
 (doc/derivations/radial-distortion.md). alpha(), the elevation, the pixel-ray maps and every
 consumer of the camera then use the distorted profile; with no terms (the default) the camera
 is the ideal model, exactly.
@@ -125,7 +126,7 @@ class CV_EXPORTS_W_SIMPLE CameraModel {
     CV_WRAP CameraModel withPrincipalPoint(Point2d principalPoint) const;
     /** @brief A copy with the radial distortion terms d_1..d_N (N <= 3; empty: the ideal model).
         @throws cv::Exception (StsBadArg) for more than 3 terms, a term that is not finite, terms
-        with 1 - sum d_i <= 0.05 (the image folds at its centre), or a perspective camera. */
+        that fold the image inside the circle r = r_vl, or a perspective camera. */
     CV_WRAP CameraModel withDistortion(const std::vector<double>& terms) const;
     //! The radial distortion terms d_1..d_N (empty for the ideal model).
     CV_WRAP std::vector<double> distortion() const { return distortion_; }
