@@ -57,7 +57,9 @@ def main():
             c = curves.setdefault(row["camera"], {}).setdefault(row["curve"], ([], []))
             c[0].append(float(row["theta_deg"]))
             c[1].append(float(row["radius_px"]))
-    panels = [panel(name, cs) for name, cs in curves.items()]
+    # Cameras with one image have no calibrate-images curve: nothing to draw for them.
+    panels = [panel(name, cs) for name, cs in curves.items()
+              if any(not k.startswith("reference") for k in cs)]
     if not panels:
         raise SystemExit("plot_distortion_profiles: no curves")
     cv2.imwrite(sys.argv[2], np.vstack(panels))

@@ -208,11 +208,16 @@ Solution solve(const Problem& P, std::vector<double> start, bool covariance = tr
         std::vector<double> rp, rm;
         double sp, sm;
         size_t cp, cm;
-        if (!evaluate(P, unpack(P, xp.data()), false, sp, cp, &rp) ||
-            !evaluate(P, unpack(P, xm.data()), false, sm, cm, &rm) || rp.size() != M ||
-            rm.size() != M)
-            return s;
-        for (size_t i = 0; i < M; ++i) J(i, j) = (rp[i] - rm[i]) / (2 * h);
+        const bool plus = evaluate(P, unpack(P, xp.data()), false, sp, cp, &rp) && rp.size() == M;
+        const bool minus =
+            evaluate(P, unpack(P, xm.data()), false, sm, cm, &rm) && rm.size() == M;
+        // A minimum on the edge of the valid cameras (a term pushing the fold of the warp to
+        // the outermost pixel) has one side invalid: the one-sided difference there.
+        if (!plus && !minus) return s;
+        const std::vector<double>& upper = plus ? rp : r0;
+        const std::vector<double>& lower = minus ? rm : r0;
+        const double width = (plus ? h : 0) + (minus ? h : 0);
+        for (size_t i = 0; i < M; ++i) J(i, j) = (upper[i] - lower[i]) / width;
     }
     const double dof = std::max(1.0, double(M) - n - 2.0 * P.lines.size());
     const double sigma2 = s.trainMse * M / dof;
@@ -490,15 +495,22 @@ void fitRadialDistortion(const std::vector<DetectionResult>& detections, int ter
         if (!stop.empty()) status << " (" << stop << ")";
     }
     fit.status = status.str();
-    // The covered field: the largest elevation of any pixel under the fitted camera.
+    // The covered field: the elevation below which 99 % of the pixels lie, under the fitted
+    // camera. Beyond it the profile rests on a handful of pixels (the largest elevation of any
+    // pixel was 136 deg on rendered corridors whose line-images end near 120 deg), and the
+    // terms' polynomial runs free there.
     const CameraModel cam = fit.camera();
-    double maxPhi = 0;
+    std::vector<double> phis;
     for (size_t i = 0; i < P.x.size(); ++i) {
         const double phi = cam.elevationFromRadius(
             std::hypot(P.x[i] - fit.principalPoint.x, P.y[i] - fit.principalPoint.y));
-        if (std::isfinite(phi)) maxPhi = std::max(maxPhi, phi);
+        if (std::isfinite(phi)) phis.push_back(phi);
     }
-    fit.coveredElevationDegrees = maxPhi * 180 / models::kPi;
+    if (!phis.empty()) {
+        const size_t k = std::min(phis.size() - 1, static_cast<size_t>(0.99 * phis.size()));
+        std::nth_element(phis.begin(), phis.begin() + k, phis.end());
+        fit.coveredElevationDegrees = phis[k] * 180 / models::kPi;
+    }
 }
 
 }  // namespace omnilines

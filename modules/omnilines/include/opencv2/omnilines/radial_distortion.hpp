@@ -40,7 +40,8 @@ struct CV_EXPORTS_W_SIMPLE DistortionFit {
         of terms. With a given number: the same of every fifth pixel of each line-image, left out
         of the fit. */
     CV_PROP_RW std::vector<double> heldOutCost;
-    //! The largest elevation (degrees) any line-image pixel reaches: the fit is valid up to it.
+    //! The elevation (degrees) below which 99 % of the line-images' pixels lie: the fitted
+    //! profile holds up to it (beyond, it rests on a handful of pixels or none).
     CV_PROP_RW double coveredElevationDegrees = 0;
     CV_PROP_RW int lineCount = 0;   //!< line-images used
     CV_PROP_RW int pointCount = 0;  //!< their pixels used (training and held out)
