@@ -85,3 +85,33 @@ TEST_CASE("omnicalib --distortion refuses bad values", "[cli][distortion]") {
                                  "0.1", "-o", dir + "/img.png"});
     CHECK(p.exitCode == 2);
 }
+
+TEST_CASE("omnicalib video --distortion fits once and detects every frame with the terms",
+          "[cli][distortion][video]") {
+    if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
+    const std::string dir = omnilines_test::scratchDir("cli_distortion_video");
+    const auto seq =
+        runOmnicalib({"simulate", "sequence", "--model", "equiangular", "--rvl", "400",
+                      "--distortion", "0.1,-0.03", "--frames", "4", "--seed", "1", "-o", dir});
+    INFO(seq.err);
+    REQUIRE(seq.exitCode == 0);
+    std::string csv[2];
+    for (int threads : {1, 2}) {
+        const std::string out = dir + "/rows" + std::to_string(threads) + ".csv";
+        const std::string summary = dir + "/summary" + std::to_string(threads) + ".yaml";
+        const auto r = runOmnicalib({"video", dir + "/frames/%04d.png", "--model", "equiangular",
+                                     "--distortion", "2", "--threads", std::to_string(threads),
+                                     "-o", out, "--summary", summary});
+        INFO(r.err);
+        REQUIRE(r.exitCode == 0);
+        csv[threads - 1] = omnilines_test::readFile(out);
+        cv::FileStorage fs(summary, cv::FileStorage::READ);
+        const std::vector<double> d = listOf(fs["distortion"]);
+        REQUIRE(d.size() == 2);
+        CHECK(static_cast<int>(fs["distortion_frame"]) == 0);
+        // Every frame detected with the fitted camera: r_vl within 0.5 % of the truth.
+        CHECK(std::abs(static_cast<double>(fs["r_vl_median"]) / 400 - 1) < 5e-3);
+        CHECK(static_cast<int>(fs["frames_ok"]) == 4);
+    }
+    CHECK(csv[0] == csv[1]);  // the same rows for any --threads
+}

@@ -81,6 +81,13 @@ void writeSummary(OutputFiles& outputs, const std::string& path, const VideoOpti
            << "r_vl_sequence_frames" << robust.inliers;
         fs << "seconds" << seconds << "decode_seconds" << decodeSeconds << "frames_per_second"
            << (seconds > 0 ? rows.size() / seconds : 0.0);
+        if (runner.distortionFitted()) {
+            // The camera the frames after distortion_frame were detected with.
+            const cv::omnilines::DistortionFit& fit = runner.distortionFit();
+            if (fit.terms > 0) fs << "distortion" << fit.coefficients;
+            fs << "distortion_frame" << static_cast<int>(runner.fitFrame());
+            writeDistortionFit(fs, fit, runner.fitIdealRvl());
+        }
     });
 }
 
@@ -91,6 +98,7 @@ void run(const VideoOptions& o) {
     requireRange(o.hyperFocal, 0, 1e7, "--hyper-focal");
     if (o.threads < 1 || o.threads > 256) badInput("--threads must be from 1 to 256");
     if (!o.principalPoint.empty()) parsePoint(o.principalPoint, "--principal-point");
+    parseDistortionOption(o.distortion);
     requireWritable(o.output);
     if (!o.summary.empty()) requireWritable(o.summary);
     if (!o.overlayVideo.empty()) requireWritable(o.overlayVideo);
@@ -157,9 +165,9 @@ void run(const VideoOptions& o) {
             inFlight.push_back(InFlight{position, frame, ready.get_future()});
             continue;
         }
-        if (!sequence.pointDecided()) {
-            // The estimate's frames, one at a time with every thread: the point is the state of
-            // every later frame.
+        if (!sequence.cameraDecided()) {
+            // The estimate's frames, one at a time with every thread: the point (and the
+            // distortion) is the state of every later frame.
             while (!inFlight.empty()) finishOldest();
             emit(frame, sequence.estimateFirst(frame));
             continue;
@@ -233,6 +241,7 @@ void setup(CLI::App& app) {
     sub->add_option("--summary", o->summary, "YAML summary: counts, r_vl statistics, throughput");
     sub->add_option("--overlay-video", o->overlayVideo,
                     "an .avi (MJPG) with the line-images drawn on every frame");
+    addDistortionOption(sub, o->distortion);
     sub->add_flag("--no-prior", o->noPrior,
                   "do not narrow each frame's search with the r_vl of earlier frames");
     sub->footer(

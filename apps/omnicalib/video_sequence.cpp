@@ -19,6 +19,7 @@ VideoSequence::VideoSequence(const VideoOptions& o, int model, const cv::Mat& us
     params_.hyperFocal = o.hyperFocal;
     params_.seed = o.seed;
     params_.maskPolarity = maskPolarityOption(o.invertMask);
+    distortion_ = parseDistortionOption(o.distortion);
     if (!o.principalPoint.empty()) {
         point_.principalPoint = point_.start = parsePoint(o.principalPoint, "--principal-point");
         point_.status = cv::omnilines::PRINCIPAL_POINT_GIVEN;
@@ -58,14 +59,32 @@ FrameOutcome VideoSequence::estimateFirst(const Frame& frame) {
     out.row.index = frame.index;
     LineImageDetector& det = detector(0);
     det.setParams(params_);
-    cv::omnilines::PrincipalPointEstimate estimate;
-    cv::omnilines::estimatePrincipalPoint(detectors_[0], frame.image, model_, out.result, estimate,
-                                          userMask_);
-    if (out.result.found()) {
-        point_ = estimate;
-        pointFrame_ = frame.index;
-        if (userMask_.empty() && cachedArea_.empty() && out.result.lines.size() >= 3)
-            det.getValidArea(out.validArea);
+    const bool given = pointDecided();
+    if (given) {
+        det.detect(frame.image, model_, point_.principalPoint, out.result,
+                   userMask_.empty() ? cv::noArray() : cv::InputArray(userMask_));
+    } else {
+        cv::omnilines::PrincipalPointEstimate estimate;
+        cv::omnilines::estimatePrincipalPoint(detectors_[0], frame.image, model_, out.result,
+                                              estimate, userMask_);
+        if (out.result.found()) {
+            point_ = estimate;
+            pointFrame_ = frame.index;
+        }
+    }
+    if (out.result.found() && userMask_.empty() && cachedArea_.empty() &&
+        out.result.lines.size() >= 3)
+        det.getValidArea(out.validArea);
+    if (out.result.found() && distortion_.fit) {
+        // The camera of every later frame: this frame's fit, its point refined with the terms
+        // when it was estimated (and well determined).
+        fitIdealRvl_ = out.result.rvl;
+        const bool refinePoint = point_.status == cv::omnilines::PRINCIPAL_POINT_ESTIMATED;
+        fit_ = fitDistortionAndReextract(frame.image, userMask_, params_, distortion_, refinePoint,
+                                         out.result);
+        if (refinePoint) point_.principalPoint = fit_.principalPoint;
+        out.result = withFittedCamera(out.result, fit_);
+        fitFrame_ = frame.index;
     }
     out.row.pointKnown = pointDecided();
     if (out.result.found()) {
@@ -112,8 +131,16 @@ void VideoSequence::detectWith(const cv::Mat& image, const FrameContext& context
     // cached from an earlier frame is the detector's own, non-zero = valid.
     if (context.maskIsOwn) p.maskPolarity = cv::omnilines::MASK_NONZERO_IS_VALID;
     detector.setParams(p);
-    detector.detect(image, model_, point_.principalPoint, result,
-                    context.mask.empty() ? cv::noArray() : cv::InputArray(context.mask));
+    const cv::InputArray mask = context.mask.empty() ? cv::noArray() : cv::InputArray(context.mask);
+    if (distortionFitted() && fit_.terms > 0) {
+        // The fitted distorted camera: its point is known, r_vl is each frame's.
+        cv::omnilines::CameraDescription camera(model_, point_.principalPoint, true,
+                                                params_.hyperFocal);
+        camera.distortion = fit_.coefficients;
+        detector.detect(image, camera, result, mask);
+        return;
+    }
+    detector.detect(image, model_, point_.principalPoint, result, mask);
 }
 
 FrameOutcome VideoSequence::detectFrame(const Frame& frame, const FrameContext& context,

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "distortion_option.hpp"
 #include "frame_source.hpp"
 #include "rvl_sequence.hpp"
 
@@ -31,6 +32,7 @@ struct VideoOptions {
     std::string summary;
     std::string overlayVideo;
     bool noPrior = false;
+    std::string distortion = "none";  //!< --distortion: fitted once, in the camera's first frame
 };
 
 //! What one frame produced.
@@ -80,9 +82,14 @@ class VideoSequence {
 
     //! True once the principal point is given or estimated.
     bool pointDecided() const { return pointFrame_ >= 0; }
+    /** True once the camera every later frame is detected with is decided: the principal point,
+        and with --distortion the distortion terms (fitted in the first frame with line-images,
+        where the point is estimated too). Until then frames go through estimateFirst(). */
+    bool cameraDecided() const { return pointDecided() && (!distortion_.fit || fitFrame_ >= 0); }
 
-    //! The frame's detection with the principal point estimated (estimatePrincipalPoint());
-    //! decides the point when the frame has line-images.
+    //! The frame's detection with the principal point estimated (estimatePrincipalPoint()), or
+    //! given; decides the point, and with --distortion the terms (fitRadialDistortion() with a
+    //! re-extraction), when the frame has line-images.
     FrameOutcome estimateFirst(const Frame& frame);
 
     //! The context of the frame at @p position (0-based, in input order); every frame at least
@@ -105,6 +112,12 @@ class VideoSequence {
     const cv::omnilines::PrincipalPointEstimate& principalPoint() const { return point_; }
     //! The frame the point was estimated in (0 when given), -1 while undecided.
     long principalPointFrame() const { return pointFrame_; }
+    //! With --distortion: the fit every frame after fitFrame() is detected with.
+    const cv::omnilines::DistortionFit& distortionFit() const { return fit_; }
+    bool distortionFitted() const { return distortion_.fit && fitFrame_ >= 0; }
+    long fitFrame() const { return fitFrame_; }
+    //! The r_vl of the ideal detection of the fit's frame.
+    double fitIdealRvl() const { return fitIdealRvl_; }
 
   private:
     void detectWith(const cv::Mat& image, const FrameContext& context, double lo, double hi,
@@ -119,6 +132,10 @@ class VideoSequence {
     std::vector<cv::Ptr<cv::omnilines::LineImageDetector> > detectors_;
     cv::omnilines::PrincipalPointEstimate point_;
     long pointFrame_ = -1;
+    DistortionChoice distortion_;
+    cv::omnilines::DistortionFit fit_;
+    long fitFrame_ = -1;
+    double fitIdealRvl_ = 0;
     // Completed frames, in order: whether each found line-images and its r_vl.
     std::vector<std::pair<bool, double> > done_;
     std::map<long, cv::Mat> offeredAreas_;  //!< valid areas of completed frames, not yet taken
