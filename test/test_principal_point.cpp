@@ -29,20 +29,12 @@ DetectionResult exactDetection(const CameraModel& cam, cv::Point2d pp, double rv
     sp.maxElevationDegrees = 78;  // orthographic points within 98.5 % of r_vl (sin 78 deg)
     sp.minNormalZ = 0.2;
     sp.seed = seed;
-    DetectionResult d;
-    d.model = cam.type();
-    d.imageSize = cv::Size(1024, 768);
-    d.principalPoint = pp;
-    d.hyperFocal = cam.hyperFocal();
-    d.rvl = rvl;
-    for (const SyntheticLine& s : simulateLineImages(cam, sp)) {
-        DetectedLineImage l;
-        l.normal = s.normal[2] < 0 ? -s.normal : s.normal;
+    DetectionResult d =
+        omnilines_test::detectionOfLines(cam, simulateLineImages(cam, sp), pp, rvl, true);
+    for (DetectedLineImage& l : d.lines) {
         // Start the normals about 0.5 deg away.
         l.normal += cv::Vec3d(0.006, -0.004, 0.003);
         l.normal /= cv::norm(l.normal);
-        for (const cv::Point2d& p : s.truePoints) l.inliers.emplace_back(p);
-        d.lines.push_back(l);
     }
     return d;
 }

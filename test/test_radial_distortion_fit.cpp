@@ -7,6 +7,8 @@
 #include <opencv2/omnilines/radial_distortion.hpp>
 #include <opencv2/omnilines/synthetic_lines.hpp>
 
+#include "test_support.hpp"
+
 using namespace cv::omnilines;
 
 namespace {
@@ -22,19 +24,8 @@ DetectionResult detectionOf(const CameraModel& camera, double sigma, uint64 seed
     p.sigma = sigma;
     p.minNormalZ = 0.2;
     p.seed = seed;
-    DetectionResult d;
-    d.model = camera.type();
-    d.imageSize = cv::Size(1024, 768);
-    d.principalPoint = startPoint;
-    d.hyperFocal = camera.hyperFocal();
-    d.rvl = startRvl;
-    for (const SyntheticLine& s : simulateLineImages(camera, p)) {
-        DetectedLineImage line;
-        line.normal = s.normal;
-        for (const cv::Point2d& q : s.points) line.inliers.emplace_back(q);
-        d.lines.push_back(line);
-    }
-    return d;
+    return omnilines_test::detectionOfLines(camera, simulateLineImages(camera, p), startPoint,
+                                            startRvl, false);
 }
 
 }  // namespace

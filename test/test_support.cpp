@@ -8,6 +8,25 @@
 
 namespace omnilines_test {
 
+cv::omnilines::DetectionResult detectionOfLines(
+    const cv::omnilines::CameraModel& camera,
+    const std::vector<cv::omnilines::SyntheticLine>& lines, cv::Point2d startPoint, double startRvl,
+    bool truePoints) {
+    cv::omnilines::DetectionResult d;
+    d.model = camera.type();
+    d.imageSize = cv::Size(1024, 768);
+    d.principalPoint = startPoint;
+    d.hyperFocal = camera.hyperFocal();
+    d.rvl = startRvl;
+    for (const cv::omnilines::SyntheticLine& s : lines) {
+        cv::omnilines::DetectedLineImage l;
+        l.normal = s.normal[2] < 0 ? -s.normal : s.normal;
+        for (const cv::Point2d& p : truePoints ? s.truePoints : s.points) l.inliers.emplace_back(p);
+        d.lines.push_back(l);
+    }
+    return d;
+}
+
 std::string sharedDataDir() {
     const char* env = std::getenv("OMNILINES_REAL_DATA");
     const std::string dir = env ? env : OMNILINES_SHARED_DATA_DIR;

@@ -44,6 +44,15 @@ inline std::string describe(const cv::omnilines::CameraModel& c) {
 //! The folder of the real sample images, or "" when ../shared is absent.
 std::string sharedDataDir();
 
+/** A detection of @p camera whose line-images are @p lines (simulateLineImages()): their normals
+    (n_z >= 0), their noisy points (@p truePoints: the noise-free ones) as inliers, the image
+    size 1024x768, and @p startPoint, @p startRvl as the detection's principal point and r_vl:
+    the input of the fits that start from a detection. */
+cv::omnilines::DetectionResult detectionOfLines(
+    const cv::omnilines::CameraModel& camera,
+    const std::vector<cv::omnilines::SyntheticLine>& lines, cv::Point2d startPoint, double startRvl,
+    bool truePoints);
+
 }  // namespace omnilines_test
 
 #endif
