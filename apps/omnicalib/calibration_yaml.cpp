@@ -157,17 +157,10 @@ CalibrationFile readCalibrationYaml(const std::string& path) {
                                  : 0.0;
             out.camera = CameraModel(type, rvl, pp, f);
             // The radial distortion terms of detect/calibrate-images --distortion (optional).
-            const cv::FileNode terms = root["distortion"];
-            if (!terms.empty()) {
-                if (!terms.isSeq()) r.fail("distortion", "must be a list of numbers [d1, ...]");
-                std::vector<double> d;
-                for (const cv::FileNode& t : terms) {
-                    if ((!t.isReal() && !t.isInt()) || !std::isfinite(static_cast<double>(t)))
-                        r.fail("distortion", "must be a list of finite numbers [d1, ...]");
-                    d.push_back(static_cast<double>(t));
-                }
-                out.camera = out.camera.withDistortion(d);
-            }
+            std::vector<double> terms;
+            std::string why;
+            if (!readDistortionTerms(root["distortion"], terms, why)) r.fail("distortion", why);
+            out.camera = out.camera.withDistortion(terms);
         }
         cv::omnilines::ParacatadioptricIntrinsics h;
         if (type == cv::omnilines::MODEL_PARA && readParaIntrinsics(root, path, h)) {

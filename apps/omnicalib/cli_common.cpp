@@ -37,6 +37,24 @@ cv::Point2d parsePoint(const std::string& text, const std::string& what) {
     return cv::Point2d(u, v);
 }
 
+bool readDistortionTerms(const cv::FileNode& node, std::vector<double>& terms, std::string& why) {
+    terms.clear();
+    if (node.empty()) return true;
+    why = "must be a list of finite numbers [d1, ...]";
+    if (!node.isSeq()) return false;
+    for (const cv::FileNode& t : node) {
+        if ((!t.isReal() && !t.isInt()) || !std::isfinite(static_cast<double>(t))) return false;
+        terms.push_back(static_cast<double>(t));
+    }
+    try {
+        (void)cv::omnilines::CameraModel().withDistortion(terms);
+    } catch (const cv::Exception& e) {
+        why = e.err;
+        return false;
+    }
+    return true;
+}
+
 std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
     std::vector<double> out;
     size_t start = 0;

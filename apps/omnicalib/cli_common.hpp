@@ -37,6 +37,10 @@ class CliError : public std::runtime_error {
 
 //! Parses "U,V" into a finite point; throws CliError(EXIT_BAD_INPUT) naming @p what.
 cv::Point2d parsePoint(const std::string& text, const std::string& what);
+/** The radial distortion terms of an optional `distortion` key of a result file (empty when
+    @p node is): false, with the reason in @p why, when it is not a list of finite numbers or
+    the terms are not a valid distortion (CameraModel::withDistortion()). */
+bool readDistortionTerms(const cv::FileNode& node, std::vector<double>& terms, std::string& why);
 //! "A,B,C": finite numbers separated by commas; badInput() naming @p what otherwise.
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);
 //! Parses "WxH" into a positive size.

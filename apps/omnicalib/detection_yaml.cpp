@@ -173,20 +173,9 @@ DetectionResult readDetection(const cv::FileNode& root, std::vector<int>* inlier
     r.principalPoint = cv::Point2d(pp[0], pp[1]);
     r.rvl = realField(root, "r_vl");
     if (cameraModelNeedsHyperFocal(r.model)) r.hyperFocal = realField(root, "hyper_focal");
-    const cv::FileNode terms = root["distortion"];
-    if (!terms.empty()) {
-        if (!terms.isSeq()) badInput("detection: 'distortion' must be a list of numbers");
-        for (const cv::FileNode& t : terms) {
-            if ((!t.isReal() && !t.isInt()) || !std::isfinite(static_cast<double>(t)))
-                badInput("detection: 'distortion' must be a list of finite numbers");
-            r.distortion.push_back(static_cast<double>(t));
-        }
-        try {
-            (void)r.camera();
-        } catch (const cv::Exception& e) {
-            badInput("detection: 'distortion' " + e.err);
-        }
-    }
+    std::string why;
+    if (!readDistortionTerms(root["distortion"], r.distortion, why))
+        badInput("detection file: 'distortion' " + why);
     if (!root["native_parameter"].empty()) r.nativeParameter = realField(root, "native_parameter");
     if (!root["xi"].empty()) r.xi = realField(root, "xi");
     if (!root["r_vl_median"].empty()) r.rvlMedian = realField(root, "r_vl_median");
