@@ -171,11 +171,17 @@ CameraModel CameraModel::withDistortion(const std::vector<double>& terms) const 
         CV_Error(Error::StsBadArg, "radial distortion: a perspective camera has no r_vl to keep");
     CameraModel out = *this;
     out.distortion_ = radial.terms();
+    out.distortionFold_ = radial.foldRatio();
     return out;
 }
 
+//! The camera's warp, from its validated terms and their fold (no search per call).
+static models::RadialDistortion warpOf(const std::vector<double>& terms, double fold) {
+    return models::RadialDistortion(terms, fold);
+}
+
 double CameraModel::undistortRadius(double r) const {
-    return models::RadialDistortion(distortion_).undistort(r, rvl_);
+    return warpOf(distortion_, distortionFold_).undistort(r, rvl_);
 }
 
 static models::ModelParams paramsOf(double rvl, double f) {
@@ -199,23 +205,26 @@ double CameraModel::xi() const {
 
 //! The distorted jet of the camera at r (only called with terms).
 static models::AlphaJet distortedJetOf(int type, double rvl, double f,
-                                       const std::vector<double>& terms, double r) {
+                                       const models::RadialDistortion& warp, double r) {
     models::AlphaJet j;
-    models::distortedJet(models::modelOps(type), paramsOf(rvl, f), models::RadialDistortion(terms),
-                         r, true, j);
+    models::distortedJet(models::modelOps(type), paramsOf(rvl, f), warp, r, true, j);
     return j;
 }
 
 double CameraModel::alpha(double r) const {
-    if (!distortion_.empty()) return distortedJetOf(type_, rvl_, hyperFocal_, distortion_, r).alpha;
+    if (!distortion_.empty())
+        return distortedJetOf(type_, rvl_, hyperFocal_, warpOf(distortion_, distortionFold_), r)
+            .alpha;
     return models::modelOps(type_).alpha(r, paramsOf(rvl_, hyperFocal_));
 }
 double CameraModel::dAlpha(double r) const {
-    if (!distortion_.empty()) return distortedJetOf(type_, rvl_, hyperFocal_, distortion_, r).d1;
+    if (!distortion_.empty())
+        return distortedJetOf(type_, rvl_, hyperFocal_, warpOf(distortion_, distortionFold_), r).d1;
     return models::modelOps(type_).dAlpha(r, paramsOf(rvl_, hyperFocal_));
 }
 double CameraModel::d2Alpha(double r) const {
-    if (!distortion_.empty()) return distortedJetOf(type_, rvl_, hyperFocal_, distortion_, r).d2;
+    if (!distortion_.empty())
+        return distortedJetOf(type_, rvl_, hyperFocal_, warpOf(distortion_, distortionFold_), r).d2;
     return models::modelOps(type_).d2Alpha(r, paramsOf(rvl_, hyperFocal_));
 }
 
@@ -236,7 +245,7 @@ double CameraModel::maxElevation() const {
     const double ideal = m.maxElevation(paramsOf(rvl_, hyperFocal_));
     if (distortion_.empty()) return ideal;
     // Beyond the fold of the warp the camera images nothing more.
-    const models::RadialDistortion radial(distortion_);
+    const models::RadialDistortion radial = warpOf(distortion_, distortionFold_);
     if (!std::isfinite(radial.foldRatio())) return ideal;
     const double u = radial.undistort(radial.foldRatio() * rvl_, rvl_);
     if (u >= m.maxRadius(paramsOf(rvl_, hyperFocal_))) return ideal;
@@ -246,7 +255,7 @@ double CameraModel::maxElevation() const {
 double CameraModel::maxRadius() const {
     if (!distortion_.empty())
         return models::distortedMaxRadius(models::modelOps(type_), paramsOf(rvl_, hyperFocal_),
-                                          models::RadialDistortion(distortion_));
+                                          warpOf(distortion_, distortionFold_));
     return models::modelOps(type_).maxRadius(paramsOf(rvl_, hyperFocal_));
 }
 
@@ -280,7 +289,7 @@ double CameraModel::radiusFromElevation(double phi) const {
     if (!(phi >= 0) || phi > pmax || (!m.radiusIsClosed && phi == pmax))
         return std::numeric_limits<double>::quiet_NaN();
     if (!distortion_.empty())
-        return models::RadialDistortion(distortion_).distort(m.radius(phi, p), rvl_);
+        return warpOf(distortion_, distortionFold_).distort(m.radius(phi, p), rvl_);
     return m.radius(phi, p);
 }
 

@@ -3,6 +3,7 @@
 // alpha with its derivatives (doc/derivations/radial-distortion.md).
 #include "models/radial_distortion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cv {
@@ -50,6 +51,12 @@ RadialDistortion::RadialDistortion(const std::vector<double>& terms) {
                   ("radial distortion: the terms fold the image at %.3g r_vl, inside the "
                    "vanishing-line circle",
                    fold_));
+}
+
+RadialDistortion::RadialDistortion(const std::vector<double>& terms, double foldRatio)
+    : count_(static_cast<int>(std::min<size_t>(terms.size(), kMaxDistortionTerms))),
+      fold_(foldRatio) {
+    for (int i = 0; i < count_; ++i) d_[i] = terms[i];
 }
 
 RadialWarp RadialDistortion::at(double r, double R) const {

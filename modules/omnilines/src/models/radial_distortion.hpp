@@ -38,6 +38,9 @@ class RadialDistortion {
     /** @throws cv::Exception (StsBadArg) for more than kMaxDistortionTerms terms, a term that
         is not finite, or terms that fold the image inside the circle r = r_vl. */
     explicit RadialDistortion(const std::vector<double>& terms);
+    /** Terms already validated, with their foldRatio(): no check and no search for the fold
+        (CameraModel keeps the fold of its terms, so that its per-pixel functions skip both). */
+    RadialDistortion(const std::vector<double>& terms, double foldRatio);
 
     bool active() const { return count_ > 0; }
     int count() const { return count_; }

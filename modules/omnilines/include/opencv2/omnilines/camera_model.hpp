@@ -179,6 +179,7 @@ class CV_EXPORTS_W_SIMPLE CameraModel {
     Point2d principalPoint_;
     double hyperFocal_;
     std::vector<double> distortion_;
+    double distortionFold_ = 0;  //!< the warp's fold, in units of r_vl (with terms)
 };
 
 //! @}
