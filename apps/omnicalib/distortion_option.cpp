@@ -41,8 +41,12 @@ DistortionFit fitDistortionAndReextract(const std::vector<cv::Mat>& images, cons
                                         const LineImageDetector::Params& params,
                                         const DistortionChoice& choice, bool refinePrincipalPoint,
                                         std::vector<DetectionResult>& detections) {
-    DistortionFit ideal;
-    fitRadialDistortion(detections, 0, refinePrincipalPoint, ideal);
+    // The ideal model refined on the first detections' pixels: what a fallback returns.
+    const auto idealFit = [&]() {
+        DistortionFit ideal;
+        fitRadialDistortion(detections, 0, refinePrincipalPoint, ideal);
+        return ideal;
+    };
     DistortionFit provisional;
     fitRadialDistortion(detections, choice.terms < 0 ? kProvisionalTerms : choice.terms,
                         refinePrincipalPoint, provisional);
@@ -70,7 +74,7 @@ DistortionFit fitDistortionAndReextract(const std::vector<cv::Mat>& images, cons
     }
     if (redetected == 0) {
         provisional.status += "; the re-extraction with the fitted camera found nothing";
-        return choice.terms < 0 ? ideal : provisional;
+        return choice.terms < 0 ? idealFit() : provisional;
     }
     for (DetectionResult& d : second) {
         d.principalPoint = provisional.principalPoint;
@@ -81,6 +85,7 @@ DistortionFit fitDistortionAndReextract(const std::vector<cv::Mat>& images, cons
     DistortionFit refit;
     fitRadialDistortion(second, choice.terms, refinePrincipalPoint, refit);
     if (refit.terms == 0) {
+        DistortionFit ideal = idealFit();
         ideal.status = refit.status + " on the pixels of a re-extraction with " +
                        std::to_string(provisional.terms) +
                        " provisional terms: the ideal model kept";
