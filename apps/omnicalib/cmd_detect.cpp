@@ -152,7 +152,7 @@ void run(const DetectOptions& o) {
     });
     if (!o.overlay.empty()) {
         cv::Mat canvas = image.clone();
-        drawDetection(canvas, result, std::max(2, image.cols / 512));
+        drawDetection(canvas, written, std::max(2, image.cols / 512));
         outputs.writeImage(o.overlay, canvas);
     }
     outputs.commit();
