@@ -239,22 +239,23 @@ int main(int argc, char** argv) {
         return 1;
     }
     // Per-image CSV.
-    std::fprintf(per,
-                 "camera,image,run,exit_code,r_vl,r_vl_sigma,u0,v0,principal_point_status,lines,"
-                 "axis_normal_lines,border_lines,rejected_concentric_chains,rejected_concentric,"
-                 "rejected_curved,rejected_too_short,rejected_rvl_outliers,wall_s,cpu_s\n");
+    std::fprintf(
+        per,
+        "camera,image,run,exit_code,r_vl,r_vl_sigma,u0,v0,principal_point_status,lines,"
+        "axis_normal_lines,border_lines,ring_lines,rejected_concentric_chains,rejected_concentric,"
+        "rejected_curved,rejected_too_short,rejected_rvl_outliers,wall_s,cpu_s\n");
     for (const SetResult& r : results)
         for (int k = 0; k < 2; ++k)
             for (const DetectionRun& d : k == 0 ? r.given : r.estimated)
-                std::fprintf(per, "%s,%s,%s,%d,%s,%s,%s,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d,%s,%s\n",
+                std::fprintf(per, "%s,%s,%s,%d,%s,%s,%s,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%s\n",
                              r.set.name.c_str(), baseName(d.image).c_str(),
                              k == 0 ? "given" : "estimated", d.exitCode, csvNum(d.rvl).c_str(),
                              csvNum(d.rvlSigma).c_str(), csvNum(d.principalPoint.x, 2).c_str(),
                              csvNum(d.principalPoint.y, 2).c_str(), d.principalPointStatus.c_str(),
-                             d.lines, d.axisNormalLines, d.borderLines, d.rejectedConcentricChains,
-                             d.rejectedConcentric, d.rejectedCurved, d.rejectedTooShort,
-                             d.rejectedRvlOutliers, csvNum(d.wallSeconds, 2).c_str(),
-                             csvNum(d.cpuSeconds, 2).c_str());
+                             d.lines, d.axisNormalLines, d.borderLines, d.ringLines,
+                             d.rejectedConcentricChains, d.rejectedConcentric, d.rejectedCurved,
+                             d.rejectedTooShort, d.rejectedRvlOutliers,
+                             csvNum(d.wallSeconds, 2).c_str(), csvNum(d.cpuSeconds, 2).c_str());
     std::fclose(per);
 
     // Per-camera CSV.
@@ -264,11 +265,13 @@ int main(int argc, char** argv) {
         "given_found,given_median_rvl,given_median_error_pct,given_range_pct,"
         "given_robust_spread_pct,given_median_sigma_pct,given_median_lines,given_kept_lines,"
         "given_axis_normal_images,given_axis_normal_lines,given_border_images,given_border_lines,"
+        "given_ring_images,given_ring_lines,"
         "rejected_concentric_chains,rejected_concentric,"
         "rejected_curved,rejected_too_short,rejected_rvl_outliers,given_wall_s,given_cpu_s,"
         "est_found,est_median_rvl,est_median_error_pct,est_vs_given_pct,est_range_pct,"
         "est_robust_spread_pct,est_pp_error_median_px,est_pp_error_max_px,est_pp_estimated,"
-        "est_axis_normal_images,est_border_images,est_wall_s,est_cpu_s,calib_est_rvl,calib_est_"
+        "est_axis_normal_images,est_border_images,est_ring_images,est_wall_s,est_cpu_s,calib_est_"
+        "rvl,calib_est_"
         "error_pct,calib_est_u0,"
         "calib_est_v0,calib_est_pp_error_px,calib_est_images_used,calib_given_rvl,"
         "calib_given_error_pct\n");
@@ -282,24 +285,24 @@ int main(int argc, char** argv) {
         const double cpe = cv::norm(r.calibEstimated.principalPoint - cRef);
         std::fprintf(
             csv,
-            "%s,%s,%s,%d,%s,%s,%s,%d,%s,%s,%s,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%s,"
-            "%d,%s,%s,%s,%s,%s,%s,%s,%d,%d,%d,%s,%s,%s,%s,%s,%s,%s,%d,%s,%s\n",
+            "%s,%s,%s,%d,%s,%s,%s,%d,%s,%s,%s,%s,%s,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%s,"
+            "%d,%s,%s,%s,%s,%s,%s,%s,%d,%d,%d,%d,%s,%s,%s,%s,%s,%s,%s,%d,%s,%s\n",
             s.name.c_str(), s.source.c_str(), s.model.c_str(), g.images,
             csvNum(s.referenceRvl, 1).c_str(), csvNum(s.idealModelRvl, 1).c_str(),
             s.givenPointSource.c_str(), g.found, csvNum(g.medianRvl).c_str(),
             csvNum(g.medianErrorPercent).c_str(), csvNum(g.rangePercent).c_str(),
             csvNum(g.robustSpreadPercent).c_str(), csvNum(g.medianSigmaPercent).c_str(),
             g.medianLines, g.keptLines, g.axisNormalImages, g.axisNormalLines, g.borderImages,
-            g.borderLines, g.rejectedConcentricChains, g.rejectedConcentric, g.rejectedCurved,
-            g.rejectedTooShort, g.rejectedRvlOutliers, csvNum(g.medianWallSeconds, 2).c_str(),
-            csvNum(g.medianCpuSeconds, 2).c_str(), e.found, csvNum(e.medianRvl).c_str(),
-            csvNum(e.medianErrorPercent).c_str(), csvNum(r.estimatedVsGivenPercent).c_str(),
-            csvNum(e.rangePercent).c_str(), csvNum(e.robustSpreadPercent).c_str(),
-            csvNum(e.medianPointErrorPx, 2).c_str(), csvNum(e.maxPointErrorPx, 2).c_str(),
-            r.pointEstimated, e.axisNormalImages, e.borderImages,
-            csvNum(e.medianWallSeconds, 2).c_str(), csvNum(e.medianCpuSeconds, 2).c_str(),
-            csvNum(r.calibEstimated.rvl).c_str(), csvNum(ce).c_str(),
-            csvNum(r.calibEstimated.principalPoint.x, 2).c_str(),
+            g.borderLines, g.ringImages, g.ringLines, g.rejectedConcentricChains,
+            g.rejectedConcentric, g.rejectedCurved, g.rejectedTooShort, g.rejectedRvlOutliers,
+            csvNum(g.medianWallSeconds, 2).c_str(), csvNum(g.medianCpuSeconds, 2).c_str(), e.found,
+            csvNum(e.medianRvl).c_str(), csvNum(e.medianErrorPercent).c_str(),
+            csvNum(r.estimatedVsGivenPercent).c_str(), csvNum(e.rangePercent).c_str(),
+            csvNum(e.robustSpreadPercent).c_str(), csvNum(e.medianPointErrorPx, 2).c_str(),
+            csvNum(e.maxPointErrorPx, 2).c_str(), r.pointEstimated, e.axisNormalImages,
+            e.borderImages, e.ringImages, csvNum(e.medianWallSeconds, 2).c_str(),
+            csvNum(e.medianCpuSeconds, 2).c_str(), csvNum(r.calibEstimated.rvl).c_str(),
+            csvNum(ce).c_str(), csvNum(r.calibEstimated.principalPoint.x, 2).c_str(),
             csvNum(r.calibEstimated.principalPoint.y, 2).c_str(), csvNum(cpe, 2).c_str(),
             r.calibEstimated.imagesUsed, csvNum(r.calibGiven.rvl).c_str(), csvNum(cg).c_str());
     }
@@ -313,7 +316,11 @@ int main(int argc, char** argv) {
         "per-image r_vl, and 1.4826 MAD / median (robust). σ: median of the reported "
         "r_vl_sigma / r_vl. Border arcs: images with a kept line-image hugging the rim or the "
         "occlusion circle (≥ %.0f %% of its inliers within %.0f %% of the outer radius of the "
-        "valid area's circles, radius constant within %.0f %%), and the lines. Axis normal: "
+        "valid area's circles, radius constant within %.0f %%: an upper bound, short arcs of real "
+        "lines near the rim count too), and the lines. Rings: the border arcs that a circle "
+        "about the border's centre fits within %.1f times the line-image's residual + %.1f px "
+        "(concentric with the border; a real line near the rim is more curved there). Axis "
+        "normal: "
         "images with a kept line-image whose plane normal is within %.0f° of the axis (an image "
         "nearly a circle about the principal point near the vanishing-line circle; a real line "
         "near the horizon is one too), and the lines. Rejected: totals over the images. Time: "
@@ -321,26 +328,27 @@ int main(int argc, char** argv) {
         "per image of the omnicalib process (--threads %d).\n\n",
         results.size() > calibratedCount ? "the centre of the circle fitted to the mask's rim"
                                          : "—",
-        100 * kBorderInlierShare, 100 * kBorderBand, 100 * kBorderRadiusVariation,
-        kAxisNormalDegrees, threads);
+        100 * kBorderInlierShare, 100 * kBorderBand, 100 * kBorderRadiusVariation, kRingAmbiguity,
+        kRingFloorPx, kAxisNormalDegrees, threads);
     std::printf(
         "| camera | model | images (found) | reference r_vl | median r_vl | error | spread "
         "(max−min) | robust spread | σ | line-images per image (median) | rejected: "
         "concentric chains / concentric / curved / too short / r_vl outliers | border arcs: "
-        "images (lines) | axis normal: images (lines) | s / image |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "images (lines) | rings: images (lines) | axis normal: images (lines) | s / image |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const SetResult& r : results) {
         const SetStatistics& g = r.givenStats;
         std::printf(
             "| %s | %s | %d (%d) | %s | %s | %s | %s | %s | %s | %d | %d / %d / %d / %d / "
-            "%d | %d of %d (%d) | %d of %d (%d) | %s |\n",
+            "%d | %d of %d (%d) | %d of %d (%d) | %d of %d (%d) | %s |\n",
             r.set.name.c_str(), r.set.model.c_str(), g.images, g.found,
             num(r.set.referenceRvl).c_str(), num(g.medianRvl).c_str(),
             pct(g.medianErrorPercent).c_str(), percent(g.rangePercent).c_str(),
             percent(g.robustSpreadPercent).c_str(), percent(g.medianSigmaPercent, 2).c_str(),
             g.medianLines, g.rejectedConcentricChains, g.rejectedConcentric, g.rejectedCurved,
             g.rejectedTooShort, g.rejectedRvlOutliers, g.borderImages, g.found, g.borderLines,
-            g.axisNormalImages, g.found, g.axisNormalLines, num(g.medianCpuSeconds, 2).c_str());
+            g.ringImages, g.found, g.ringLines, g.axisNormalImages, g.found, g.axisNormalLines,
+            num(g.medianCpuSeconds, 2).c_str());
     }
     std::printf(
         "\n**Principal point estimated** (`detect` without --principal-point). Δ given: median "
@@ -349,18 +357,19 @@ int main(int argc, char** argv) {
         "Estimated: images whose principal_point_status is `estimated` (the others: "
         "ill_conditioned, the start kept).\n\n"
         "| camera | found | median r_vl | error | Δ given | spread (max−min) | robust spread | "
-        "point error median / max (px) | estimated | border arcs: images | axis normal: images | "
-        "s / image |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "point error median / max (px) | estimated | border arcs: images | rings: images | axis "
+        "normal: images | s / image |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const SetResult& r : results) {
         const SetStatistics& e = r.estimatedStats;
         std::printf(
-            "| %s | %d of %d | %s | %s | %s | %s | %s | %s / %s | %d of %d | %d | %d | %s "
+            "| %s | %d of %d | %s | %s | %s | %s | %s | %s / %s | %d of %d | %d | %d | %d | %s "
             "|\n",
             r.set.name.c_str(), e.found, e.images, num(e.medianRvl).c_str(),
             pct(e.medianErrorPercent).c_str(), percent(r.estimatedVsGivenPercent, 2).c_str(),
             percent(e.rangePercent).c_str(), percent(e.robustSpreadPercent).c_str(),
             num(e.medianPointErrorPx).c_str(), num(e.maxPointErrorPx).c_str(), r.pointEstimated,
-            e.images, e.borderImages, e.axisNormalImages, num(e.medianCpuSeconds, 2).c_str());
+            e.images, e.borderImages, e.ringImages, e.axisNormalImages,
+            num(e.medianCpuSeconds, 2).c_str());
     }
     std::printf(
         "\n**calibrate-images** on all images of a camera (one run; the masks of "

@@ -102,6 +102,30 @@ bool isBorderArc(const std::vector<cv::Point2f>& inliers, const BorderCircles& c
     return false;
 }
 
+bool isBorderRing(const std::vector<cv::Point2f>& inliers, const BorderCircles& c,
+                  double residualPx) {
+    if (inliers.size() < 3 || !(c.outerRadius > 0) || !std::isfinite(residualPx)) return false;
+    const double band = kBorderBand * c.outerRadius;
+    for (int side = 0; side < 2; ++side) {
+        const double radius = side == 0 ? c.outerRadius : c.innerRadius;
+        if (!(radius > 0)) continue;
+        const cv::Point2d centre = side == 0 ? c.outerCentre : c.innerCentre;
+        double sum = 0, sum2 = 0;
+        size_t near = 0;
+        for (const cv::Point2f& p : inliers) {
+            const double r = cv::norm(cv::Point2d(p) - centre);
+            near += std::abs(r - radius) <= band;
+            sum += r;
+            sum2 += r * r;
+        }
+        const double n = static_cast<double>(inliers.size()), mean = sum / n;
+        const double spread = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+        if (near >= kBorderInlierShare * n && spread <= kRingAmbiguity * residualPx + kRingFloorPx)
+            return true;
+    }
+    return false;
+}
+
 double medianOf(std::vector<double> v) {
     v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }),
             v.end());
@@ -174,7 +198,7 @@ bool readDetectionRun(const std::string& yamlPath, DetectionRun& run) {
         circles.innerRadius = static_cast<double>(va["inner_radius"]);
     }
     const double axisCos = std::cos(kAxisNormalDegrees * CV_PI / 180);
-    run.lines = run.axisNormalLines = run.borderLines = 0;
+    run.lines = run.axisNormalLines = run.borderLines = run.ringLines = 0;
     for (const cv::FileNode& l : root["lines"]) {
         ++run.lines;
         const cv::FileNode n = l["normal"];
@@ -189,6 +213,9 @@ bool readDetectionRun(const std::string& yamlPath, DetectionRun& run) {
             inliers.emplace_back(static_cast<float>(pts[static_cast<int>(i)]),
                                  static_cast<float>(pts[static_cast<int>(i + 1)]));
         if (isBorderArc(inliers, circles)) ++run.borderLines;
+        const double residual =
+            l["residual"].empty() ? std::nan("") : static_cast<double>(l["residual"]);
+        if (isBorderRing(inliers, circles, residual)) ++run.ringLines;
     }
     return true;
 }
@@ -313,6 +340,8 @@ SetStatistics setStatistics(const std::vector<DetectionRun>& runs, double refere
         s.axisNormalImages += r.axisNormalLines > 0;
         s.borderLines += r.borderLines;
         s.borderImages += r.borderLines > 0;
+        s.ringLines += r.ringLines;
+        s.ringImages += r.ringLines > 0;
         s.rejectedConcentricChains += r.rejectedConcentricChains;
         s.rejectedConcentric += r.rejectedConcentric;
         s.rejectedCurved += r.rejectedCurved;

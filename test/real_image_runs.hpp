@@ -55,6 +55,8 @@ struct DetectionRun {
     //! Kept line-images that hug the border of the valid area: a concentric arc on the rim or
     //! the occlusion circle whatever its plane (isBorderArc()).
     int borderLines = 0;
+    //! The border arcs that are rings of the border (isBorderRing()): concentric with it.
+    int ringLines = 0;
     // rejected {...} of the YAML
     int rejectedConcentricChains = 0, rejectedConcentric = 0, rejectedCurved = 0,
         rejectedTooShort = 0, rejectedRvlOutliers = 0;
@@ -84,6 +86,17 @@ struct BorderCircles {
 
 //! Whether the line-image with @p inliers is a border arc of @p circles (see kBorderBand).
 bool isBorderArc(const std::vector<cv::Point2f>& inliers, const BorderCircles& circles);
+
+/** A ring of a border: a border arc whose points a circle about that border's centre (its
+    centre as found, the radius free) fits within kRingAmbiguity times the line-image's RMS
+    residual @p residualPx plus kRingFloorPx. A real line near a border is more curved there than
+    the circle about the centre through it and misfits such a circle by several times its
+    residual (measured on kaidan-omni and fisheye190: 0.3-2.5 px against 0.1-0.3 px); a rim's
+    own ring fits it as well as any line-image. */
+constexpr double kRingAmbiguity = 1.5;
+constexpr double kRingFloorPx = 0.1;
+bool isBorderRing(const std::vector<cv::Point2f>& inliers, const BorderCircles& circles,
+                  double residualPx);
 
 //! How to run detect on a set.
 struct DetectSetOptions {
@@ -139,6 +152,7 @@ struct SetStatistics {
     int medianLines = 0, keptLines = 0;
     int axisNormalImages = 0, axisNormalLines = 0;  //!< images with any, and the lines
     int borderImages = 0, borderLines = 0;          //!< images with any, and the lines
+    int ringImages = 0, ringLines = 0;              //!< images with any, and the lines
     int rejectedConcentricChains = 0, rejectedConcentric = 0, rejectedCurved = 0,
         rejectedTooShort = 0, rejectedRvlOutliers = 0;
     //! median / max distance of the principal point to @p referencePoints (px)

@@ -155,6 +155,69 @@ TEST_CASE("the spread of points about a circle centred near the principal point"
     CHECK(std::isinf(spread(middle)));
 }
 
+TEST_CASE("rings of a border are told from line-images near it by their curvature", "[detector]") {
+    const cv::Point2d pp(320, 240);
+    const double R = 140;  // equiangular r_vl: r = 210 is theta = 135 deg
+    ValidArea area;
+    area.outerFound = area.innerFound = true;
+    area.outerCentre = pp + cv::Point2d(0.6, -0.4);  // a rim centred 0.7 px off the point
+    area.outerRadius = 225;
+    area.innerCentre = pp + cv::Point2d(-0.8, 0.5);
+    area.innerRadius = 55;
+    cv::RNG rng(11);
+    const auto noisy = [&](std::vector<cv::Point2d> pts) {
+        for (cv::Point2d& p : pts) p += cv::Point2d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+        return pts;
+    };
+    // The line-image with its farthest point from pp at radius rApex, azimuth phi0, over
+    // +-halfSpan of azimuth: n = (sin b, 0, cos b) rotated to phi0, cot(theta) = -tan b cos.
+    const CameraModel camera(MODEL_EQUIANGULAR, R, pp);
+    const auto lineImage = [&](double rApex, double phi0, double halfSpan) {
+        const double b = rApex / R * kPi / 2 - kPi / 2;
+        std::vector<cv::Point2d> out;
+        for (int i = 0; i < 200; ++i) {
+            const double phi = -halfSpan + 2 * halfSpan * i / 199;
+            const double theta = std::atan2(1.0, -std::tan(b) * std::cos(phi));
+            cv::Point2d px;
+            REQUIRE(camera.rayToPixel(
+                cv::Vec3d(std::sin(theta) * std::cos(phi + phi0),
+                          std::sin(theta) * std::sin(phi + phi0), std::cos(theta)),
+                px));
+            out.push_back(px);
+        }
+        return out;
+    };
+    const double deg = kPi / 180;
+    const EdgeChains c = chainsOf({
+        noisy(arc(area.outerCentre, 212, 0.3, 0.3 + 15 * deg, 120)),  // a ring of the rim
+        noisy(lineImage(210, 1.0, 20 * deg)),                         // a real line by the rim
+        noisy(lineImage(120, 1.0, 20 * deg)),                         // a real line far from it
+        noisy(arc(area.innerCentre, 62, 2.0, 2.0 + 40 * deg, 120)),   // the reflection's halo
+    });
+    const ModelEval model(MODEL_EQUIANGULAR, 0);
+    std::vector<bool> ring;
+    for (int k = 0; k < c.count(); ++k) {
+        std::vector<int> idx;
+        for (int i = c.begin[k]; i < c.begin[k + 1]; ++i) idx.push_back(i);
+        PointRays rays;
+        computeRays(model, R, c.x.data(), c.y.data(), idx, pp, rays);
+        cv::Vec3d n(0, 0, 0);
+        REQUIRE(fitNormal(rays, 3, n));
+        ring.push_back(isBorderRing(c, model, R, n, idx, pp, area));
+    }
+    CHECK(ring[0]);
+    // 40 deg of azimuth bend 22 px (1 - cos(20 deg)) = 1.3 px from the circle about the rim's
+    // centre through its apex: about 0.4 px RMS against its 0.12 px residual.
+    CHECK_FALSE(ring[1]);
+    CHECK_FALSE(ring[2]);  // not near a border
+    CHECK(ring[3]);
+    // Without a border found there are no rings.
+    ValidArea none;
+    std::vector<int> idx0;
+    for (int i = c.begin[0]; i < c.begin[1]; ++i) idx0.push_back(i);
+    CHECK_FALSE(isBorderRing(c, model, R, cv::Vec3d(0, 0, 1), idx0, pp, none));
+}
+
 TEST_CASE("edge chains of a disk: one closed chain on the circle, sub-pixel", "[detector]") {
     const cv::Point2d c(160.3, 119.7);
     const double radius = 70;

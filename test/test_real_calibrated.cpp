@@ -18,28 +18,33 @@ namespace {
 
 /** The bounds, per camera: |median r_vl error| against the reference, spread (max - min) /
     median of the per-image r_vl, the number of images with a border arc (a kept line-image
-    hugging the rim or the occlusion circle, isBorderArc()) and with an axis-normal line-image
-    (plane normal within kAxisNormalDegrees of the axis). Each is the measured value plus a
-    modest margin; tighten them here when the detector improves. */
+    hugging the rim or the occlusion circle, isBorderArc(): an upper bound that counts real
+    lines near the rim too), with a ring (a border arc concentric with its border,
+    isBorderRing()) and with an axis-normal line-image (plane normal within kAxisNormalDegrees
+    of the axis). Each is the measured value plus a modest margin; tighten them here when the
+    detector improves. */
 struct RealBound {
     const char* camera;
     double maxAbsErrorPercent;
     double maxRangePercent;
     int maxBorderImages;
+    int maxRingImages;
     int maxAxisNormalImages;
 };
 
 // clang-format off
-// Measured on 2026-12-17 (detector of main 16f3e8e) with the reference principal point, by this
-// test and by tools/real_images.sh (doc/data/real_images.md). Bounds: the error + about 1 point,
-// the range + about 2 points, the image counts + 1, at most all images (kaidan-omni's border
-// bound checks nothing yet; gopro-hd2, one image, stays at 0). The issue's targets are 4 % /
-// 3 % / 3 %, a range of 5 % and at most 1 image in 10: tighten towards them.
+// Measured on 2026-12-18 (the border rings rejected) with the reference principal point, by
+// this test and by tools/real_images.sh (doc/data/real_images.md). Bounds: the error + about 1
+// point, the range + about 2 points, the image counts + 1, at most all images (kaidan-omni's
+// border-arc bound checks nothing: its arcs near the rim are real lines, see
+// doc/real_images.md; gopro-hd2, one image, stays at 0). Rings: none measured, none allowed
+// (with rejectBorderRings off, 1 of 17 and 2 of 8). The issue's targets are 4 % / 3 % / 3 %,
+// a range of 5 % and at most 1 image in 10: tighten towards them.
 const RealBound kBounds[] = {
-    // camera        |error| %  range %  border  axis normal (images)
-    {"kaidan-omni",  3.0,       7.5,     17,     15},  // measured 1.8 %, 5.7 %, 17 / 17, 14 / 17
-    {"fisheye190",   9.5,       4.5,     7,      4},   // measured 8.4 %, 2.6 %, 6 / 8, 3 / 8
-    {"gopro-hd2",    1.5,       0,       0,      0},   // measured 0.7 %, one image, 0, 0
+    // camera        |error| %  range %  border  rings  axis normal (images)
+    {"kaidan-omni",  2.5,       8.0,     17,     0,     15},  // 1.5 %, 5.9 %, 17, 0, 14 of 17
+    {"fisheye190",   9.5,       4.5,     7,      0,     2},   // 8.4 %, 2.6 %, 6, 0, 1 of 8
+    {"gopro-hd2",    1.5,       0,       0,      0,     0},   // 0.7 %, one image, 0, 0, 0
 };
 // clang-format on
 
@@ -82,10 +87,12 @@ TEST_CASE("real-calibrated cameras: r_vl error, spread and rim line-images withi
                             << s.medianErrorPercent << " %, range " << s.rangePercent
                             << " %, robust spread " << s.robustSpreadPercent
                             << " %, border arcs in " << s.borderImages << " of " << s.found
-                            << " images, axis normal in " << s.axisNormalImages);
+                            << " images, rings in " << s.ringImages << ", axis normal in "
+                            << s.axisNormalImages);
         CHECK(std::abs(s.medianErrorPercent) <= b.maxAbsErrorPercent);
         if (runs.size() > 1) CHECK(s.rangePercent <= b.maxRangePercent);
         CHECK(s.borderImages <= b.maxBorderImages);
+        CHECK(s.ringImages <= b.maxRingImages);
         CHECK(s.axisNormalImages <= b.maxAxisNormalImages);
     }
 }

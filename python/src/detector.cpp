@@ -114,6 +114,8 @@ void bindParams(py::class_<Detector, std::shared_ptr<Detector>>& detector) {
                  "Grey level of the dark surround (0: chosen from the image).");
     OMNIPY_FIELD(rejectConcentricChains, "reject_concentric_chains",
                  "Drop chains that are circles about the principal point.");
+    OMNIPY_FIELD(rejectBorderRings, "reject_border_rings",
+                 "Reject line-images near a border that a circle about its centre fits as well.");
     OMNIPY_FIELD(concentricTiltDegrees, "concentric_tilt_degrees",
                  "Reject candidates whose plane is within this angle of perpendicular to the "
                  "axis (0 keeps them).");

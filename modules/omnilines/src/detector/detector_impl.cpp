@@ -298,15 +298,7 @@ void LineImageDetectorImpl::finishLines(const ModelEval& m, double R, Point2d pp
         for (size_t i = 0; i < l.inliers.size(); i += step) sub.push_back(l.inliers[i]);
         if (sub.back() != l.inliers.back()) sub.push_back(l.inliers.back());
         computeRays(m, R, chains_.x.data(), chains_.y.data(), sub, pp, rays);
-        double sq = 0;
-        int used = 0;
-        for (size_t i = 0; i < sub.size(); ++i) {
-            if (!rays.valid[i]) continue;
-            const double e = approximateDistance(rays, i, n);
-            sq += e * e;
-            ++used;
-        }
-        d.residual = used ? std::sqrt(sq / used) : 0;
+        d.residual = std::max(0.0, rmsDistance(rays, n));
 
         d.extentDegrees = extentDegrees(rays, n);
         Vec3d own = n;
@@ -505,6 +497,9 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
     stage("curved");
     markCurvedLines(chains_, ModelEval(model, result.hyperFocal, distortion_), 0, pp, pieceParams,
                     0, stage1_);
+    if (params_.rejectBorderRings)
+        markBorderRings(chains_, ModelEval(model, result.hyperFocal, distortion_), 0, pp,
+                        result.validArea, stage1_);
     countRejected(stage1_, stage1Rejected);
     if (!params_.reextract) {
         result.rejected.concentric += stage1Rejected.concentric;
@@ -590,6 +585,7 @@ void LineImageDetectorImpl::detectWorking(int model, Point2d pp, DetectionResult
         countRejected(final_, result.rejected);
         if (params_.mergePieces) mergePieces(chains_, m, R, pp, params_, final_);
         markCurvedLines(chains_, m, R, pp, params_, consensus.tau / consensus.rvl, final_);
+        if (params_.rejectBorderRings) markBorderRings(chains_, m, R, pp, result.validArea, final_);
         countRejected(final_, result.rejected);
     } else {
         final_ = calib;

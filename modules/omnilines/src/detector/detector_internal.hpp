@@ -78,7 +78,8 @@ bool isConcentricCircle(const EdgeChains& chains, int c, Point2d principalPoint,
 
 /** @brief How well the points @p idx (global indices, chain order) fit a circle about the
     principal point: the smallest spread (RMS about their mean, pixels) of their distances from a
-    centre within max(@p tolerancePx, 3 % of the radius) of @p principalPoint; infinity when they
+    centre within max(@p tolerancePx, @p relativeTolerance times the radius) of
+    @p principalPoint; infinity when they
     span @p minAngleRad of azimuth or less (too short to tell). A rim, a ring of the mirror or an
     occlusion circle fits at any elevation, where isConcentricPlane() catches only circles near
     the vanishing-line circle (a circle at elevation theta_0 is best fitted by a plane tilted
@@ -92,7 +93,8 @@ bool isConcentricCircle(const EdgeChains& chains, int c, Point2d principalPoint,
     line-images are far from any circle about the point, and the bound spares the centre scan. */
 double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& idx,
                               Point2d principalPoint, double tolerancePx, double minAngleRad,
-                              double below = std::numeric_limits<double>::infinity());
+                              double below = std::numeric_limits<double>::infinity(),
+                              double relativeTolerance = 0.03);
 
 //! kappa = size * angle covered about the principal point (radians) [BC §5].
 double chainKappa(const EdgeChains& chains, int c, Point2d principalPoint);
@@ -126,6 +128,26 @@ struct ChainLine {
 inline bool isConcentricPlane(const Vec3d& n, double tiltDegrees) {
     return std::abs(n[2]) >= norm(n) * std::cos(tiltDegrees * models::kPi / 180);
 }
+
+//! A candidate is a circle about the principal point (or a border's centre) unless its
+//! line-image fits it this much better (RMS ratio): the evidence for a real line has to be
+//! clear, not a tie [issue: rims as lines].
+const double kConcentricAmbiguity = 1.5;
+//! ... plus this floor (pixels), for candidates whose line-image residual is near zero.
+const double kConcentricFloorPx = 0.1;
+
+/** @brief True when the points @p inliers of the line-image (R, @p n) are a ring of a border of
+    @p area (detector_border_rings.cpp): 90 % of them lie within 10 % of the outer radius of the
+    outer border's circle or of the inner occlusion's, and a circle about that border's centre
+    (within 2 px + 0.5 % of the radius) fits them no worse than kConcentricAmbiguity times the
+    line-image's RMS residual plus kConcentricFloorPx. False when no outer border was found. */
+bool isBorderRing(const EdgeChains& chains, const ModelEval& model, double R, const Vec3d& n,
+                  const std::vector<int>& inliers, Point2d principalPoint, const ValidArea& area);
+
+/** Marks CANDIDATE_CONCENTRIC the accepted @p lines that are rings of a border
+    (isBorderRing()): at @p R, or at each line's own r_vl when @p R is 0. */
+void markBorderRings(const EdgeChains& chains, const ModelEval& model, double R,
+                     Point2d principalPoint, const ValidArea& area, std::vector<ChainLine>& lines);
 
 /** True when the points @p inliers (chain order) miss the line-image (R, n) systematically: the
     cubic part of their signed residuals (residualStructure()) exceeds @p maxAmplitudePx and

@@ -77,7 +77,8 @@ static double radialSpread(const EdgeChains& chains, const std::vector<int>& idx
 }
 
 double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& idx, Point2d pp,
-                              double tolerancePx, double minAngleRad, double below) {
+                              double tolerancePx, double minAngleRad, double below,
+                              double relativeTolerance) {
     const double kUntested = std::numeric_limits<double>::infinity();
     const int n = static_cast<int>(idx.size());
     if (n < 8 || pointsKappa(chains, idx, pp) <= n * minAngleRad) return kUntested;
@@ -95,7 +96,7 @@ double concentricCircleSpread(const EdgeChains& chains, const std::vector<int>& 
         sumR += r;
         sumR2 += r * r;
     }
-    const double meanR = sumR / n, tol = std::max(tolerancePx, 0.03 * meanR);
+    const double meanR = sumR / n, tol = std::max(tolerancePx, relativeTolerance * meanR);
     // Every centre tried lies within tol of pp, so every spread is at least this (less a
     // margin for the rounding of the sums).
     const double bound = std::sqrt(std::max(0.0, sumR2 / n - meanR * meanR)) - tol - 1e-6 * meanR;

@@ -24,6 +24,7 @@ void forEachField(P& p, F&& f) {
     f("maskPolarity", p.maskPolarity);
     f("findBorders", p.findBorders);
     f("rejectConcentricChains", p.rejectConcentricChains);
+    f("rejectBorderRings", p.rejectBorderRings);
     f("concentricTiltDegrees", p.concentricTiltDegrees);
     f("maxSystematicResidualPx", p.maxSystematicResidualPx);
     f("kappaFraction", p.kappaFraction);

@@ -30,11 +30,6 @@ const int kMinContinuation = 8;
 //! Inliers on a circle about the principal point over more than this azimuth are a rim, a ring
 //! or an occlusion circle (fitsConcentricCircle); the chains' own test uses the same 20 deg.
 const double kConcentricArc = 20 * 3.14159265358979323846 / 180;
-//! A run is a circle about the principal point unless the line-image fits it this much better
-//! (RMS ratio): the evidence for a real line has to be clear, not a tie [issue: rims as lines].
-const double kConcentricAmbiguity = 1.5;
-//! ... plus this floor (pixels), for runs whose line-image residual is near zero.
-const double kConcentricFloorPx = 0.1;
 //! Share of a continuation that leaves the line-image when the contour is curved.
 const double kCurvedShare = 0.3;
 

@@ -319,6 +319,18 @@ double fitShare(const PointRays& rays, const Vec3d& n, double threshold) {
     return all ? double(in) / all : 0;
 }
 
+double rmsDistance(const PointRays& rays, const Vec3d& n) {
+    double sq = 0;
+    int used = 0;
+    for (size_t i = 0; i < rays.ax.size(); ++i) {
+        if (!rays.valid[i]) continue;
+        const double e = approximateDistance(rays, i, n);
+        sq += e * e;
+        ++used;
+    }
+    return used ? std::sqrt(sq / used) : -1;
+}
+
 void residualStructure(const PointRays& rays, const Vec3d& n, double& amplitude, double& noise) {
     amplitude = noise = 0;
     std::vector<double> e;

@@ -133,6 +133,9 @@ void coveredArc(const PointRays& rays, const Vec3d& n, double& start, double& wi
 //! Share of the valid points of @p rays within @p threshold (first-order distance) of n.
 double fitShare(const PointRays& rays, const Vec3d& n, double threshold);
 
+//! RMS of approximateDistance() over the valid rays of @p rays; -1 when none is valid.
+double rmsDistance(const PointRays& rays, const Vec3d& n);
+
 /** @brief How systematically the points of @p rays (in chain order) miss the line-image n.
     The signed first-order distances e_i along the chain are fitted by a cubic in the normalised
     position t in [-1, 1]: @p amplitude is the RMS of that cubic (pixels), the shape a curve

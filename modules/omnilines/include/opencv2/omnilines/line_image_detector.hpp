@@ -75,7 +75,9 @@ struct CV_EXPORTS_W_SIMPLE RejectionCounts {
     //! Edge chains that were circles about the principal point (rims and rings of the mirror).
     CV_PROP_RW int concentricChains = 0;
     //! Candidates whose plane is (nearly) perpendicular to the axis: a circle about the
-    //! principal point, in practice the rim, the occlusion or a ring [BC eq 10 with n = z].
+    //! principal point, in practice the rim, the occlusion or a ring [BC eq 10 with n = z];
+    //! and line-images near a border that a circle about its centre fits as well
+    //! (Params::rejectBorderRings).
     CV_PROP_RW int concentric = 0;
     //! Curved contours that only locally fit a line-image: the residual grows along the arc.
     CV_PROP_RW int curved = 0;
@@ -175,6 +177,10 @@ class CV_EXPORTS_W LineImageDetector : public Algorithm {
         CV_PROP_RW double darkThreshold = 0;  //!< automatic area: grey level of the surround
                                               //!< (0: chosen from the image)
         CV_PROP_RW bool rejectConcentricChains = true;  //!< drop circles about the principal point
+        /** Reject line-images near the outer border or the inner occlusion that a circle about
+            that border's centre fits as well as their line-image: rings of the rim, its bright
+            band, the camera's reflection (counted in RejectionCounts::concentric). */
+        CV_PROP_RW bool rejectBorderRings = true;
         /** Candidates whose plane is within this angle (degrees) of perpendicular to the axis
             are rejected: their image is (nearly) a circle about the principal point, the rim,
             the occlusion or a ring of the mirror in practice. 0 keeps them. */
