@@ -151,7 +151,6 @@ TEST_CASE("omnicalib detect: bad input exits 2 with one line and leaves no file"
         {{"detect", img, "--model", "para", "--principal-point", "nan,3", "-o", out},
          "--principal-point"},
         {{"detect", img, "--model", "para", "--principal-point", "600,100", "-o", out}, "outside"},
-        {{"detect", img, "--model", "hyper", "-o", out}, "--hyper-focal"},
         {{"detect", img, "--model", "hyper", "--hyper-focal", "0", "-o", out}, "--hyper-focal"},
         {{"detect", img, "--model", "hyper", "--hyper-focal", "nan", "-o", out}, "--hyper-focal"},
         {{"detect", img, "--model", "para", "--solver", "4pt", "-o", out}, "4pt"},

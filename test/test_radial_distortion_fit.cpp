@@ -16,16 +16,7 @@ namespace {
 //! A detection holding the simulated line-images of @p camera as its inliers.
 DetectionResult detectionOf(const CameraModel& camera, double sigma, uint64 seed,
                             cv::Point2d startPoint, double startRvl) {
-    SyntheticLineParams p;
-    p.lines = 12;
-    p.pointsPerLine = 300;
-    p.arcDegrees = 80;
-    p.maxElevationDegrees = 100;
-    p.sigma = sigma;
-    p.minNormalZ = 0.2;
-    p.seed = seed;
-    return omnilines_test::detectionOfLines(camera, simulateLineImages(camera, p), startPoint,
-                                            startRvl, false);
+    return omnilines_test::detectionOfTwelveLines(camera, sigma, seed, startPoint, startRvl);
 }
 
 }  // namespace

@@ -8,6 +8,21 @@
 
 namespace omnilines_test {
 
+cv::omnilines::DetectionResult detectionOfTwelveLines(const cv::omnilines::CameraModel& camera,
+                                                      double sigma, uint64_t seed,
+                                                      cv::Point2d startPoint, double startRvl) {
+    cv::omnilines::SyntheticLineParams p;
+    p.lines = 12;
+    p.pointsPerLine = 300;
+    p.arcDegrees = 80;
+    p.maxElevationDegrees = 100;
+    p.sigma = sigma;
+    p.minNormalZ = 0.2;
+    p.seed = seed;
+    return detectionOfLines(camera, cv::omnilines::simulateLineImages(camera, p), startPoint,
+                            startRvl, false);
+}
+
 cv::omnilines::DetectionResult detectionOfLines(
     const cv::omnilines::CameraModel& camera,
     const std::vector<cv::omnilines::SyntheticLine>& lines, cv::Point2d startPoint, double startRvl,

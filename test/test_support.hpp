@@ -44,6 +44,14 @@ inline std::string describe(const cv::omnilines::CameraModel& c) {
 //! The folder of the real sample images, or "" when ../shared is absent.
 std::string sharedDataDir();
 
+/** A detection of @p camera holding 12 simulated line-images (simulateLineImages(): 300 pixels
+    over 80 deg each, up to 100 deg of elevation, n_z >= 0.2, noise @p sigma, @p seed) as its
+    inliers, with @p startPoint and @p startRvl as its principal point and r_vl: the input of
+    the camera fits (distortion, hyper focal) that start from a detection. */
+cv::omnilines::DetectionResult detectionOfTwelveLines(const cv::omnilines::CameraModel& camera,
+                                                      double sigma, uint64_t seed,
+                                                      cv::Point2d startPoint, double startRvl);
+
 /** A detection of @p camera whose line-images are @p lines (simulateLineImages()): their normals
     (n_z >= 0), their noisy points (@p truePoints: the noise-free ones) as inliers, the image
     size 1024x768, and @p startPoint, @p startRvl as the detection's principal point and r_vl:

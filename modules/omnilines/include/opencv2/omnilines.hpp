@@ -25,6 +25,7 @@ calibrates the camera from them, from a single image and without a calibration t
 #include <opencv2/omnilines/catparb_fitter.hpp>
 #include <opencv2/omnilines/conic.hpp>
 #include <opencv2/omnilines/export_models.hpp>
+#include <opencv2/omnilines/hyper_focal.hpp>
 #include <opencv2/omnilines/line_image.hpp>
 #include <opencv2/omnilines/line_image_detector.hpp>
 #include <opencv2/omnilines/minimal_solvers.hpp>
