@@ -5,7 +5,10 @@
 // repeated runs. A benchmark, never a test: timings depend on the machine and its load.
 //
 // Usage: bench_detect [--runs N] [--image PATH --model NAME [--principal-point U,V]
-//                     [--hyper-focal F]]
+//                     [--hyper-focal F]] [--distortion D1,D2,...]
+// With --distortion, the corridors are rendered with those radial distortion terms and detected
+// with them known (CameraDescription::distortion: what omnicalib video does in every frame after
+// the first); the last table (point estimate, --model auto) is left out.
 // Without --image, renders the synthetic corridor (axis along the corridor, r_vl = 0.7 of the
 // half-diagonal, field of view 210 deg) for every model. A last table times, on one thread and
 // with a new detector per call (as one omnicalib detect runs), a detection with the point given,
@@ -17,6 +20,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/omnilines/model_selection.hpp>
 #include <opencv2/omnilines/principal_point.hpp>
+#include <sstream>
 
 #include "exp_detect_common.hpp"
 
@@ -33,18 +37,27 @@ struct Timing {
 
 /** Canny and the detection, alternated run by run so that both see the same machine load
     (the machine may be shared), with one thread and then two. */
-Timing measure(const cv::Mat& image, int model, cv::Point2d pp, double hf, int runs) {
+Timing measure(const cv::Mat& image, int model, cv::Point2d pp, double hf, int runs,
+               const std::vector<double>& distortion) {
     Timing t;
     LineImageDetector::Params p;
     p.hyperFocal = hf;
     const cv::Ptr<LineImageDetector> det = LineImageDetector::create(p);
+    CameraDescription camera(model, pp, true, hf);
+    camera.distortion = distortion;
     DetectionResult res;
+    const auto detectOnce = [&]() {
+        if (distortion.empty())
+            det->detect(image, model, pp, res);
+        else
+            det->detect(image, camera, res);
+    };
     cv::Mat edges;
     for (int threads : {1, 2}) {
         cv::setNumThreads(threads);
         // Warm up (allocations, thread pool).
         cv::Canny(image, edges, p.cannyLow, p.cannyHigh);
-        det->detect(image, model, pp, res);
+        detectOnce();
         std::vector<double> c, d;
         std::map<std::string, std::vector<double> > stages;
         for (int i = 0; i < runs; ++i) {
@@ -52,7 +65,7 @@ Timing measure(const cv::Mat& image, int model, cv::Point2d pp, double hf, int r
             cv::Canny(image, edges, p.cannyLow, p.cannyHigh);
             c.push_back(nowMs() - t0);
             t0 = nowMs();
-            det->detect(image, model, pp, res);
+            detectOnce();
             d.push_back(nowMs() - t0);
             if (threads == 1) {
                 std::vector<cv::String> names;
@@ -127,6 +140,12 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::string, Timing> > all;
     std::vector<DefaultTiming> defaults;
     const int defaultRuns = std::max(3, runs / 5);
+    std::vector<double> distortion;
+    if (args.has("distortion")) {
+        std::stringstream list(args.get("distortion", ""));
+        for (std::string item; std::getline(list, item, ',');)
+            distortion.push_back(std::stod(item));
+    }
     if (args.has("image")) {
         const cv::Mat img = cv::imread(args.get("image", ""), cv::IMREAD_GRAYSCALE);
         if (img.empty()) {
@@ -141,9 +160,10 @@ int main(int argc, char** argv) {
         const std::string path = args.get("image", "");
         const size_t slash = path.find_last_of('/');
         all.emplace_back(slash == std::string::npos ? path : path.substr(slash + 1),
-                         measure(img, model, pp, hf, runs));
+                         measure(img, model, pp, hf, runs, distortion));
         print(all.back().first, all.back().second);
-        defaults.push_back(measureDefaults(img, model, pp, hf, defaultRuns));
+        if (distortion.empty())
+            defaults.push_back(measureDefaults(img, model, pp, hf, defaultRuns));
     } else {
         const cv::Size size(1024, 768);
         const cv::Point2d pp(511.5, 383.5);
@@ -153,12 +173,14 @@ int main(int argc, char** argv) {
             const double hf = model == MODEL_HYPER ? experimentHyperFocal(rvl) : 0;
             RenderParams rp;
             rp.maxElevationDegrees = model == MODEL_ORTHOGRAPHIC ? 0 : 105;
-            const SyntheticImage img = renderSyntheticImage(
-                CameraModel(model, rvl, pp, hf), size, scene, presetPose(scene, VIEW_CORRIDOR), rp);
+            const SyntheticImage img =
+                renderSyntheticImage(CameraModel(model, rvl, pp, hf).withDistortion(distortion),
+                                     size, scene, presetPose(scene, VIEW_CORRIDOR), rp);
             all.emplace_back(cameraModelName(model) + " (rendered)",
-                             measure(img.image, model, pp, hf, runs));
+                             measure(img.image, model, pp, hf, runs, distortion));
             print(all.back().first, all.back().second);
-            defaults.push_back(measureDefaults(img.image, model, pp, hf, defaultRuns));
+            if (distortion.empty())
+                defaults.push_back(measureDefaults(img.image, model, pp, hf, defaultRuns));
             std::fflush(stdout);
         }
     }
@@ -173,6 +195,7 @@ int main(int argc, char** argv) {
         for (const auto& kv : a.second.stages) std::printf(" %.1f |", kv.second);
         std::printf("\n");
     }
+    if (defaults.empty()) return 0;
     std::printf(
         "\nOne thread, a new detector per call, median over %d runs, milliseconds.\n\n| image | "
         "detect, point given | estimatePrincipalPoint | estimate / given | --model auto, point "

@@ -115,3 +115,34 @@ TEST_CASE("omnicalib video --distortion fits once and detects every frame with t
     }
     CHECK(csv[0] == csv[1]);  // the same rows for any --threads
 }
+
+TEST_CASE("omnicalib detect --model auto --distortion compares the families with their terms",
+          "[cli][distortion]") {
+    if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
+    const std::string dir = omnilines_test::scratchDir("cli_distortion_auto_model");
+    const auto render =
+        runOmnicalib({"simulate", "render", "--model", "equisolid", "--rvl", "400", "--distortion",
+                      "0.05", "--sampling", "adaptive", "-o", dir + "/img.png"});
+    INFO(render.err);
+    REQUIRE(render.exitCode == 0);
+    const auto r = runOmnicalib({"detect", dir + "/img.png", "--model", "auto", "--distortion",
+                                 "auto", "--principal-point", "512,384", "-o", dir + "/out.yaml"});
+    INFO(r.out << r.err);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.out.find("model with distortion:") != std::string::npos);
+    cv::FileStorage fs(dir + "/out.yaml", cv::FileStorage::READ);
+    const cv::FileNode c = fs["model_selection_distortion"];
+    REQUIRE(c.isMap());
+    // The family kept is the ideal comparison's; every candidate carries its score and terms.
+    CHECK(static_cast<std::string>(c["family"]) ==
+          static_cast<std::string>(fs["model_selection"]["family"]));
+    CHECK(static_cast<std::string>(fs["model"]) == static_cast<std::string>(c["family"]));
+    REQUIRE(c["candidates"].size() >= 2);
+    double best = 1e30;
+    for (const cv::FileNode& k : c["candidates"]) {
+        CHECK(static_cast<double>(k["score"]) > 0);
+        CHECK(static_cast<int>(k["terms"]) >= 0);
+        best = std::min(best, static_cast<double>(k["score"]));
+    }
+    CHECK(static_cast<double>(c["best_fit_score"]) == Approx(best));
+}

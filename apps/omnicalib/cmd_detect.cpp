@@ -12,7 +12,9 @@
 #include "detect_batch.hpp"
 #include "detect_choices.hpp"
 #include "detection_yaml.hpp"
+#include "distorted_model_choice.hpp"
 #include "distortion_option.hpp"
+#include "hyper_focal_option.hpp"
 #include "output_files.hpp"
 #include "yaml_guard.hpp"
 
@@ -95,7 +97,9 @@ void run(const DetectOptions& o) {
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
         badInput("--hyper-focal must be a number in (0, 1e7] pixels");
-    requireHyperFocal(model, o.hyperFocalGiven);
+    // One image of a hyper camera without its focal: f is estimated from the line-images.
+    // A batch (detect_batch.cpp) still needs it: one camera, one f for every image.
+    const bool estimateFocal = model == MODEL_HYPER && !o.hyperFocalGiven;
     LineImageDetector::Params params;
     if (!o.params.empty()) params = readParamsFile(o.params);
     params.solver = parseSolver(o.solver);
@@ -117,6 +121,12 @@ void run(const DetectOptions& o) {
     params.maskPolarity = maskPolarityOption(o.invertMask);
 
     if (o.threads > 0) setWorkerThreads(o.threads);
+    HyperFocalFit focalFit;
+    if (estimateFocal) {
+        focalFit = estimateHyperFocalOfImage(params, image, mask,
+                                             o.principalPoint.empty() ? nullptr : &pp);
+        params.hyperFocal = focalFit.hyperFocal;
+    }
     DetectionResult result;
     DetectionChoices choices;
     detectWithChoices(params, image, mask, model, o.principalPoint.empty() ? nullptr : &pp, result,
@@ -130,9 +140,17 @@ void run(const DetectOptions& o) {
     // The radial distortion on top of the detected ideal camera (issue 16); the principal point
     // is refined with it unless it was given.
     DistortionFit fit;
-    const double idealRvl = result.rvl;
     DetectionResult written = result;
-    if (distortion.fit) {
+    double idealRvl = result.rvl;
+    DistortedModelChoice distortedChoice;
+    if (distortion.fit && choices.modelSelected) {
+        // --model auto with terms: every family with its own terms, compared again (issue 16).
+        distortedChoice =
+            chooseDistortedModel(image, mask, params, distortion, o.principalPoint.empty(),
+                                 choices.selection, result, fit, written);
+        if (distortedChoice.chosen < 0) couldNotDo("no candidate model found line-images");
+        idealRvl = result.rvl;
+    } else if (distortion.fit) {
         fit = fitDistortionAndReextract(image, mask, params, distortion, o.principalPoint.empty(),
                                         result);
         written = withFittedCamera(result, fit);
@@ -149,6 +167,8 @@ void run(const DetectOptions& o) {
         writeDetection(fs, written, prov);
         writeDetectionChoices(fs, choices);
         if (distortion.fit) writeDistortionFit(fs, fit, idealRvl);
+        writeDistortedModelChoice(fs, distortedChoice);
+        if (estimateFocal) writeHyperFocalFit(fs, focalFit);
     });
     if (!o.overlay.empty()) {
         cv::Mat canvas = image.clone();
@@ -161,6 +181,9 @@ void run(const DetectOptions& o) {
         "%s: %zu line-images, r_vl %.2f px (%s, own parameter %.2f px), principal point %s\n",
         o.output.c_str(), written.lines.size(), written.rvl, camera.name().c_str(),
         written.nativeParameter, principalPointSummary(choices.principalPoint).c_str());
+    if (estimateFocal) std::printf("%s\n", hyperFocalSummary(focalFit).c_str());
+    if (distortedChoice.chosen >= 0)
+        std::printf("%s\n", distortedModelSummary(distortedChoice).c_str());
     if (distortion.fit) std::printf("%s\n", distortionSummary(fit, idealRvl).c_str());
 }
 
@@ -215,7 +238,9 @@ void setup(CLI::App& app) {
                   "authors' toolbox read by OpenCV do");
     CLI::Option* hyperFocal =
         sub->add_option("--hyper-focal", o->hyperFocal,
-                        "the focal f of [BC Table 2] in pixels, required for --model hyper");
+                        "the focal f of [BC Table 2] in pixels, for --model hyper (one image: "
+                        "estimated from the line-images when not given, [BC App. B] then a "
+                        "joint refinement, see hyper_focal_fit in the result; a batch needs it)");
     sub->add_option("--solver", o->solver,
                     "minimal solver of the RANSAC: 3pt (three points [BC §4.1]), 2pt (two points "
                     "and gradients, first order [BC eq 28]), 2pt2 (second order [BC eq 31])")

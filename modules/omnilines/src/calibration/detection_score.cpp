@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "geometry/line_image_geometry.hpp"
+#include "models/radial_distortion.hpp"
 
 namespace cv {
 namespace omnilines {
@@ -45,7 +46,9 @@ std::vector<double> scoreDetections(const std::vector<DetectionResult>& detectio
     for (size_t c = 0; c < detections.size(); ++c) {
         const DetectionResult& d = detections[c];
         if (!d.found()) continue;
-        const ModelEval m(d.model, d.hyperFocal);
+        // A detection with distortion terms is scored under them, each term one more
+        // parameter of the penalty.
+        const ModelEval m(d.model, d.hyperFocal, models::RadialDistortion(d.distortion));
         computeRays(m, d.rvl, x.data(), y.data(), idx, d.principalPoint, rays);
         double sum = 0;
         for (size_t k = 0; k < idx.size(); ++k) {
@@ -60,7 +63,9 @@ std::vector<double> scoreDetections(const std::vector<DetectionResult>& detectio
             }
             sum += best;
         }
-        scores[c] = (sum + tau2 * (1 + 2 * static_cast<double>(d.lines.size()))) / N;
+        const double parameters =
+            1 + 2 * static_cast<double>(d.lines.size()) + static_cast<double>(d.distortion.size());
+        scores[c] = (sum + tau2 * parameters) / N;
     }
     return scores;
 }

@@ -137,7 +137,8 @@ CV_EXPORTS_W void estimatePrincipalPoint(
 /** @brief Scores detections of one image on a common set of points: the union of their inlier
 pixels. For each detection, the mean over the union of min(e^2, tau^2), e the first-order
 geometric distance (pixels) to its nearest line-image (tau^2 outside the model's domain), plus a
-penalty tau^2 (1 + 2 L) / N for its L line-images (two parameters each) and r_vl. Lower is
+penalty tau^2 (1 + 2 L + D) / N for its L line-images (two parameters each), r_vl and its D
+distortion terms (a detection with DetectionResult::distortion is scored under them). Lower is
 better; a detection that found nothing scores tau^2 (2 for an empty union).
 @param detections detections of the same image (any models, principal points).
 @param tauPx the truncation, pixels. */
