@@ -8,6 +8,7 @@ set(omnicalib_dir ${PROJECT_SOURCE_DIR}/apps/omnicalib)
 pybind11_add_module(omnilines_python MODULE NO_EXTRAS
   src/module.cpp src/convert.cpp src/camera.cpp src/detector.cpp src/calibration.cpp
   src/barreto.cpp src/files.cpp src/hyper_focal.cpp
+  src/distortion.cpp
   ${omnicalib_dir}/cli_common.cpp ${omnicalib_dir}/detection_yaml.cpp
   ${omnicalib_dir}/detect_choices.cpp ${omnicalib_dir}/calibration_yaml.cpp
   ${omnicalib_dir}/para_calibration_file.cpp ${omnicalib_dir}/yaml_guard.cpp

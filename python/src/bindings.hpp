@@ -10,6 +10,7 @@ namespace omnipy {
 void bindCamera(pybind11::module_& m);       //!< camera.cpp: CameraModel, LineImage, model names
 void bindDetector(pybind11::module_& m);     //!< detector.cpp: LineImageDetector and results
 void bindCalibration(pybind11::module_& m);  //!< calibration.cpp: several images of one camera
+void bindDistortion(pybind11::module_& m);   //!< distortion.cpp: radial distortion fit
 void bindHyperFocal(pybind11::module_& m);   //!< hyper_focal.cpp: the hyper focal [BC App. B]
 void bindBarreto(pybind11::module_& m);      //!< barreto.cpp: [BA] calibrator, CATPARB, Conic
 void bindFiles(pybind11::module_& m);        //!< files.cpp: omnicalib's YAML files

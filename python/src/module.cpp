@@ -17,6 +17,7 @@ PYBIND11_MODULE(omnilines, m) {
     omnipy::bindCamera(m);
     omnipy::bindDetector(m);
     omnipy::bindCalibration(m);
+    omnipy::bindDistortion(m);
     omnipy::bindHyperFocal(m);
     omnipy::bindBarreto(m);
     omnipy::bindFiles(m);
