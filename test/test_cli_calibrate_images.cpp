@@ -69,7 +69,7 @@ TEST_CASE("omnicalib calibrate-images: bad input exits 2 with one line and write
         {"calibrate-images", a, "--model", "equiangular", "-o", out},
         {"calibrate-images", a, dir + "/none.png", "--model", "equiangular", "-o", out},
         {"calibrate-images", a, b, "--model", "perspective", "-o", out},
-        {"calibrate-images", a, b, "--model", "hyper", "-o", out},
+        {"calibrate-images", a, b, "--model", "hyper", "--hyper-focal", "0", "-o", out},
         {"calibrate-images", a, b, "--model", "equiangular", "-o", dir + "/c.txt"},
         {"calibrate-images", a, b, "--model", "equiangular", "-o", dir + "/no/c.yaml"},
         {"calibrate-images", a, b, "--model", "equiangular", "-o", out, "--principal-point",

@@ -44,3 +44,32 @@ TEST_CASE("omnicalib detect --model hyper estimates the focal when it is not giv
     CHECK(batch.exitCode == 2);
     CHECK(batch.err.find("--hyper-focal") != std::string::npos);
 }
+
+TEST_CASE("omnicalib calibrate-images --model hyper estimates the focal from all the images",
+          "[cli][hyper_focal]") {
+    if (omnilines_test::omnicalibPath().empty()) OMNILINES_SKIP("no omnicalib in this build");
+    const std::string dir = omnilines_test::scratchDir("cli_hyper_focal_images");
+    std::vector<std::string> args = {"calibrate-images"};
+    for (const char* seed : {"1", "2"}) {
+        const std::string image = dir + "/img" + seed + ".png";
+        const auto render =
+            runOmnicalib({"simulate", "render", "--model", "hyper", "--rvl", "400", "--hyper-focal",
+                          "600", "--seed", seed, "--sampling", "adaptive", "-o", image});
+        INFO(render.err);
+        REQUIRE(render.exitCode == 0);
+        args.push_back(image);
+    }
+    for (const char* a : {"--model", "hyper", "--principal-point", "512,384", "-o"})
+        args.push_back(a);
+    args.push_back(dir + "/calib.yaml");
+    const auto r = runOmnicalib(args);
+    INFO(r.out << r.err);
+    REQUIRE(r.exitCode == 0);
+    cv::FileStorage fs(dir + "/calib.yaml", cv::FileStorage::READ);
+    // Measured with three poses: f 599.2 px (sd 4.4) for a truth of 600.
+    const double f = static_cast<double>(fs["hyper_focal"]);
+    CHECK(std::abs(f / 600 - 1) < 0.03);
+    REQUIRE(fs["hyper_focal_fit"].isMap());
+    CHECK(static_cast<int>(fs["hyper_focal_fit"]["determined"]) == 1);
+    CHECK(std::abs(static_cast<double>(fs["r_vl"]) / 400 - 1) < 3e-3);
+}

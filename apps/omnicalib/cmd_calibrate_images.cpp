@@ -16,6 +16,7 @@
 #include "detect_choices.hpp"
 #include "detection_yaml.hpp"
 #include "distortion_option.hpp"
+#include "hyper_focal_option.hpp"
 #include "output_files.hpp"
 #include "progress.hpp"
 
@@ -167,7 +168,8 @@ void run(const CalibrateImagesOptions& o) {
     if (o.hyperFocalGiven &&
         !(std::isfinite(o.hyperFocal) && o.hyperFocal > 0 && o.hyperFocal <= 1e7))
         badInput("--hyper-focal must be a number in (0, 1e7] pixels");
-    requireHyperFocal(model, o.hyperFocalGiven);
+    // A hyper camera without its focal: f is estimated from all the images' line-images.
+    const bool estimateFocal = model == MODEL_HYPER && !o.hyperFocalGiven;
     if (o.threads < 0) badInput("--threads must be >= 0");
     MultiImageCalibrationParams mp;
     mp.rejectSigmas = requireRange(o.rejectSigmas, 0.5, 100, "--reject-sigmas");
@@ -226,6 +228,12 @@ void run(const CalibrateImagesOptions& o) {
     dp.maskPolarity = maskPolarityOption(o.invertMask);
     if (modelNeedsHyperFocal(model)) dp.hyperFocal = o.hyperFocal;
     if (o.threads > 0) setWorkerThreads(o.threads);
+    HyperFocalFit focalFit;
+    if (estimateFocal) {
+        focalFit =
+            estimateHyperFocalOfImages(dp, images, mask, o.principalPoint.empty() ? nullptr : &pp);
+        dp.hyperFocal = focalFit.hyperFocal;
+    }
 
     // The principal point: given, or estimated (as by detect) in the first image with
     // line-images, then refined jointly over all images.
@@ -318,6 +326,7 @@ void run(const CalibrateImagesOptions& o) {
             if (fit.terms > 0) fs << "distortion" << fit.coefficients;
             writeDistortionFit(fs, fit, idealRvl);
         }
+        if (estimateFocal) writeHyperFocalFit(fs, focalFit);
     });
     if (!perImage.empty()) {
         outputs.createFolder(perImage);
@@ -339,6 +348,7 @@ void run(const CalibrateImagesOptions& o) {
         "images used\n",
         o.output.c_str(), calib.rvl, calib.rvlSigmaSpread, calib.rvlSigmaCurvature,
         principalPointSummary(choice).c_str(), calib.usedImages, entries.size());
+    if (estimateFocal) std::printf("%s\n", hyperFocalSummary(focalFit).c_str());
     if (distortion.fit) std::printf("%s\n", distortionSummary(fit, idealRvl).c_str());
 }
 
@@ -363,7 +373,9 @@ void setup(CLI::App& app) {
                   "the mask marks the valid area in black (zero), as the .pbm masks of the "
                   "authors' toolbox read by OpenCV do");
     CLI::Option* hyperFocal = sub->add_option(
-        "--hyper-focal", o->hyperFocal, "the focal f of [BC Table 2], required for --model hyper");
+        "--hyper-focal", o->hyperFocal,
+        "the focal f of [BC Table 2], for --model hyper (default: estimated from the "
+        "line-images of all the images, see hyper_focal_fit in the result)");
     sub->add_option("--seed", o->seed, "seed of the RANSAC")->capture_default_str();
     addDistortionOption(sub, o->distortion);
     sub->add_option("--reject-sigmas", o->rejectSigmas,

@@ -12,31 +12,61 @@ namespace omnicalib {
 
 using namespace cv::omnilines;
 
-HyperFocalFit estimateHyperFocalOfImage(const LineImageDetector::Params& params,
-                                        const cv::Mat& image, const cv::Mat& mask,
-                                        const cv::Point2d* givenPoint) {
+namespace {
+
+//! Detections of @p images with @p model (f = params.hyperFocal), at the given point or each
+//! estimating its own; the found ones and their images in @p found, @p foundImages.
+void detectAll(const LineImageDetector::Params& params, const std::vector<cv::Mat>& images,
+               const cv::Mat& mask, int model, const cv::Point2d* givenPoint,
+               std::vector<DetectionResult>& found, std::vector<cv::Mat>& foundImages) {
+    found.clear();
+    foundImages.clear();
+    for (const cv::Mat& image : images) {
+        DetectionResult d;
+        DetectionChoices choices;
+        detectWithChoices(params, image, mask, model, givenPoint, d, choices);
+        if (!d.found()) continue;
+        found.push_back(d);
+        foundImages.push_back(image);
+    }
+}
+
+}  // namespace
+
+HyperFocalFit estimateHyperFocalOfImages(const LineImageDetector::Params& params,
+                                         const std::vector<cv::Mat>& images, const cv::Mat& mask,
+                                         const cv::Point2d* givenPoint) {
     const bool refinePoint = givenPoint == nullptr;
     LineImageDetector::Params p = params;
     p.hyperFocal = 0;
-    DetectionResult para;
-    DetectionChoices choices;
-    detectWithChoices(p, image, mask, MODEL_PARA, givenPoint, para, choices);
-    if (!para.found()) couldNotDo("no line-image found to estimate the hyper focal from");
+    std::vector<DetectionResult> dets;
+    std::vector<cv::Mat> used;
+    if (images.size() > 1)
+        std::fprintf(stderr, "hyper focal: parabolic detections of %zu images\n", images.size());
+    detectAll(p, images, mask, MODEL_PARA, givenPoint, dets, used);
+    if (dets.empty()) couldNotDo("no line-image found to estimate the hyper focal from");
     HyperFocalFit fit;
-    estimateHyperFocal({para}, std::vector<cv::Mat>{image}, refinePoint, fit);
+    estimateHyperFocal(dets, used, refinePoint, fit);
     if (!(fit.hyperFocal > 0)) couldNotDo(fit.status + " (give --hyper-focal)");
     // Once more on the line-images of the hyper camera: they follow it farther than the
     // parabolic ones did.
     p.hyperFocal = fit.hyperFocal;
-    DetectionResult hyper;
-    const cv::Point2d start = fit.principalPoint;
-    detectWithChoices(p, image, mask, MODEL_HYPER, refinePoint ? nullptr : &start, hyper, choices);
-    if (hyper.found()) {
+    if (images.size() > 1)
+        std::fprintf(stderr, "hyper focal: %.1f px; hyper detections of %zu images\n",
+                     fit.hyperFocal, images.size());
+    detectAll(p, images, mask, MODEL_HYPER, givenPoint, dets, used);
+    if (!dets.empty()) {
         HyperFocalFit again;
-        estimateHyperFocal({hyper}, std::vector<cv::Mat>{image}, refinePoint, again);
+        estimateHyperFocal(dets, used, refinePoint, again);
         if (again.hyperFocal > 0) fit = again;
     }
     return fit;
+}
+
+HyperFocalFit estimateHyperFocalOfImage(const LineImageDetector::Params& params,
+                                        const cv::Mat& image, const cv::Mat& mask,
+                                        const cv::Point2d* givenPoint) {
+    return estimateHyperFocalOfImages(params, std::vector<cv::Mat>{image}, mask, givenPoint);
 }
 
 void writeHyperFocalFit(cv::FileStorage& fs, const HyperFocalFit& fit) {

@@ -9,6 +9,7 @@
 #include <opencv2/omnilines/hyper_focal.hpp>
 #include <opencv2/omnilines/line_image_detector.hpp>
 #include <string>
+#include <vector>
 
 namespace omnicalib {
 
@@ -18,6 +19,13 @@ namespace omnicalib {
     line-image, or no f) with the reason. */
 cv::omnilines::HyperFocalFit estimateHyperFocalOfImage(
     const cv::omnilines::LineImageDetector::Params& params, const cv::Mat& image,
+    const cv::Mat& mask, const cv::Point2d* givenPoint);
+
+/** @brief The same for several images of one camera (calibrate-images): the parabolic and
+    then the hyper detections of every image (each at @p givenPoint, or estimating its own), f
+    fitted to all their line-images together. */
+cv::omnilines::HyperFocalFit estimateHyperFocalOfImages(
+    const cv::omnilines::LineImageDetector::Params& params, const std::vector<cv::Mat>& images,
     const cv::Mat& mask, const cv::Point2d* givenPoint);
 
 //! Appends the map hyper_focal_fit to the top-level map of @p fs.
